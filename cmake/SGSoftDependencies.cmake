@@ -1,0 +1,13 @@
+# Third-party dependencies, found once for the whole project.
+# Order matters: VTK (pulled by PCL) needs MPI::MPI_C to exist already.
+find_package(MPI COMPONENTS C)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(PCL 1.12 REQUIRED COMPONENTS common io search kdtree features registration)
+find_package(CGAL 5.4 REQUIRED)
+find_package(OpenMP)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Threads REQUIRED)
+include(CGAL_Eigen3_support)
+if(NOT TARGET CGAL::Eigen3_support)
+  message(FATAL_ERROR "CGAL's Eigen3 support is required by the heat method")
+endif()

@@ -1,0 +1,37 @@
+# The pcl_sgsoft library. One source file per public header; CGAL stays in
+# the .cpp files (except the opt-in mesh/cgal_conversions.h).
+add_library(pcl_sgsoft SHARED
+  src/mesh/surface_io.cpp
+  src/mesh/surface_validation.cpp
+  src/mesh/surface_properties.cpp
+  src/mesh/pcl_conversions.cpp
+  src/mesh/cgal_conversions.cpp
+  src/mesh/vertex_split.cpp
+  src/geodesics/geodesic_solver.cpp
+  src/geodesics/heat_method.cpp
+  src/geodesics/graph_geodesics.cpp
+  src/geodesics/farthest_point_sampling.cpp
+  src/geodesics/grouping.cpp
+  #src/eval/geodesic_error.cpp
+  #src/eval/benchmark_dataset.cpp
+  #src/eval/distance_cache.cpp
+  #src/eval/descriptor_method.cpp
+  #src/eval/pcl_baselines.cpp
+  #src/eval/nearest_neighbour.cpp
+  #src/eval/evaluation.cpp
+  #src/eval/report.cpp
+)
+add_library(pcl_sgsoft::pcl_sgsoft ALIAS pcl_sgsoft)
+
+target_include_directories(pcl_sgsoft PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(pcl_sgsoft SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
+target_link_libraries(pcl_sgsoft
+  PUBLIC Eigen3::Eigen ${PCL_LIBRARIES}
+  PRIVATE CGAL::CGAL CGAL::Eigen3_support nlohmann_json::nlohmann_json Threads::Threads)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(pcl_sgsoft PRIVATE OpenMP::OpenMP_CXX)
+endif()
+target_compile_definitions(pcl_sgsoft PUBLIC EIGEN_HAS_CXX17_OVERALIGN=0)
+target_compile_options(pcl_sgsoft PRIVATE -Wall -Wextra)

@@ -1,0 +1,44 @@
+/**
+ * \file graph_geodesics.h
+ * \brief Approximate geodesics on a bare point cloud: shortest paths in a k-NN graph.
+ */
+#pragma once
+
+#include <pcl_sgsoft/geodesics/geodesic_solver.h>
+
+#include <utility>
+#include <vector>
+
+namespace pcl {
+namespace sgsoft {
+
+/** \brief Shortest paths in the symmetrised k-nearest-neighbour graph of the points,
+ * edges weighted by Euclidean length.
+ *
+ * A documented approximation of surface geodesics for clouds without
+ * connectivity: it overestimates by the zig-zag of graph paths (a few percent
+ * for k around 10 on evenly sampled surfaces) and can short-cut between
+ * surface sheets closer than the k-NN radius. A graph with several components
+ * is rejected with SurfaceError (raise k, or clean the cloud).
+ */
+class GraphGeodesics : public GeodesicSolver
+{
+public:
+  explicit GraphGeodesics (const Surface& surface, int k = 10);
+
+  int
+  numVertices () const override
+  {
+    return static_cast<int> (adjacency_.size ());
+  }
+
+  using GeodesicSolver::distancesFrom;
+  Eigen::VectorXd
+  distancesFrom (const std::vector<int>& sources) const override;
+
+private:
+  std::vector<std::vector<std::pair<int, double>>> adjacency_;
+};
+
+} // namespace sgsoft
+} // namespace pcl

@@ -1,0 +1,302 @@
+#include <pcl_sgsoft/mesh/surface_validation.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <set>
+#include <unordered_map>
+
+namespace pcl {
+namespace sgsoft {
+namespace {
+
+std::string
+where (const Surface& s)
+{
+  return s.origin.empty () ? std::string ("surface") : s.origin;
+}
+
+std::uint64_t
+edgeKey (int a, int b)
+{
+  return (static_cast<std::uint64_t> (static_cast<std::uint32_t> (a)) << 32) | static_cast<std::uint32_t> (b);
+}
+
+/** Keeps the vertices flagged in \a keep, renumbering faces and original_index. */
+void
+keepVertices (Surface& s, const std::vector<bool>& keep)
+{
+  std::vector<int> new_index (keep.size (), -1);
+  int n = 0;
+  for (std::size_t i = 0; i < keep.size (); ++i)
+    if (keep[i])
+      new_index[i] = n++;
+  Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> v (n, 3);
+  std::vector<int> original (static_cast<std::size_t> (n));
+  for (std::size_t i = 0; i < keep.size (); ++i)
+    if (keep[i])
+    {
+      v.row (new_index[i]) = s.vertices.row (static_cast<Eigen::Index> (i));
+      original[static_cast<std::size_t> (new_index[i])] =
+          s.original_index.empty () ? static_cast<int> (i) : s.original_index[i];
+    }
+  std::vector<Eigen::Vector3i> faces;
+  for (int f = 0; f < s.numFaces (); ++f)
+  {
+    const Eigen::Vector3i t (new_index[s.faces (f, 0)], new_index[s.faces (f, 1)], new_index[s.faces (f, 2)]);
+    if (t.minCoeff () >= 0)
+      faces.push_back (t);
+  }
+  s.vertices = v;
+  s.original_index = original;
+  s.faces.resize (static_cast<Eigen::Index> (faces.size ()), 3);
+  for (std::size_t f = 0; f < faces.size (); ++f)
+    s.faces.row (static_cast<Eigen::Index> (f)) = faces[f].transpose ();
+}
+
+void
+keepFaces (Surface& s, const std::vector<bool>& keep)
+{
+  Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor> f (std::count (keep.begin (), keep.end (), true), 3);
+  int n = 0;
+  for (int i = 0; i < s.numFaces (); ++i)
+    if (keep[static_cast<std::size_t> (i)])
+      f.row (n++) = s.faces.row (i);
+  s.faces = f;
+}
+
+} // namespace
+
+std::vector<int>
+connectedComponents (const Surface& surface, int* count)
+{
+  const int n = surface.numVertices ();
+  std::vector<int> parent (static_cast<std::size_t> (n));
+  std::iota (parent.begin (), parent.end (), 0);
+  auto find = [&] (int x) {
+    while (parent[x] != x)
+      x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (int f = 0; f < surface.numFaces (); ++f)
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = find (surface.faces (f, k)), b = find (surface.faces (f, (k + 1) % 3));
+      if (a != b)
+        parent[a] = b;
+    }
+  std::vector<int> label (static_cast<std::size_t> (n));
+  std::unordered_map<int, int> ids;
+  for (int i = 0; i < n; ++i)
+  {
+    const int r = find (i);
+    auto it = ids.find (r);
+    if (it == ids.end ())
+      it = ids.emplace (r, static_cast<int> (ids.size ())).first;
+    label[static_cast<std::size_t> (i)] = it->second;
+  }
+  if (count)
+    *count = static_cast<int> (ids.size ());
+  return label;
+}
+
+ValidationReport
+validateSurface (Surface& s, const ValidationOptions& options)
+{
+  ValidationReport report;
+  const int n = s.numVertices ();
+  if (n == 0)
+    throw SurfaceError (where (s) + ": empty surface (0 vertices)");
+  if (s.original_index.size () != static_cast<std::size_t> (n))
+  {
+    s.original_index.resize (static_cast<std::size_t> (n));
+    std::iota (s.original_index.begin (), s.original_index.end (), 0);
+  }
+
+  int non_finite = 0;
+  for (int i = 0; i < n; ++i)
+    if (!s.vertices.row (i).allFinite ())
+      ++non_finite;
+  if (non_finite > 0)
+    throw SurfaceError (where (s) + ": " + std::to_string (non_finite) + " of " + std::to_string (n) +
+                        " vertices have NaN or infinite coordinates");
+
+  if (s.isPointCloud ())
+    return report;
+
+  int out_of_range = 0;
+  for (int f = 0; f < s.numFaces (); ++f)
+    for (int k = 0; k < 3; ++k)
+      if (s.faces (f, k) < 0 || s.faces (f, k) >= n)
+        ++out_of_range;
+  if (out_of_range > 0)
+    throw SurfaceError (where (s) + ": " + std::to_string (out_of_range) + " face indices out of range (the surface has " +
+                        std::to_string (n) + " vertices)");
+
+  // Degenerate faces: a repeated vertex, or (numerically) zero area relative to the bounding box.
+  const double diag2 = (s.vertices.colwise ().maxCoeff () - s.vertices.colwise ().minCoeff ()).squaredNorm ();
+  std::vector<bool> keep (static_cast<std::size_t> (s.numFaces ()), true);
+  int degenerate = 0;
+  for (int f = 0; f < s.numFaces (); ++f)
+  {
+    const int a = s.faces (f, 0), b = s.faces (f, 1), c = s.faces (f, 2);
+    const Eigen::Vector3d e1 = s.vertices.row (b) - s.vertices.row (a);
+    const Eigen::Vector3d e2 = s.vertices.row (c) - s.vertices.row (a);
+    if (a == b || b == c || a == c || e1.cross (e2).norm () <= 1e-14 * diag2)
+    {
+      keep[static_cast<std::size_t> (f)] = false;
+      ++degenerate;
+    }
+  }
+  if (degenerate > 0)
+  {
+    if (!options.drop_degenerate_faces)
+      throw SurfaceError (where (s) + ": " + std::to_string (degenerate) + " degenerate faces (repeated vertex or zero area)");
+    keepFaces (s, keep);
+    report.degenerate_faces_dropped = degenerate;
+    report.notes.push_back ("dropped " + std::to_string (degenerate) + " degenerate faces");
+  }
+
+  // Duplicate faces: the same three vertices, in any order.
+  std::set<std::array<int, 3>> seen;
+  keep.assign (static_cast<std::size_t> (s.numFaces ()), true);
+  int duplicates = 0;
+  for (int f = 0; f < s.numFaces (); ++f)
+  {
+    std::array<int, 3> t{s.faces (f, 0), s.faces (f, 1), s.faces (f, 2)};
+    std::sort (t.begin (), t.end ());
+    if (!seen.insert (t).second)
+    {
+      keep[static_cast<std::size_t> (f)] = false;
+      ++duplicates;
+    }
+  }
+  if (duplicates > 0)
+  {
+    if (!options.drop_duplicate_faces)
+      throw SurfaceError (where (s) + ": " + std::to_string (duplicates) + " duplicate faces");
+    keepFaces (s, keep);
+    report.duplicate_faces_dropped = duplicates;
+    report.notes.push_back ("dropped " + std::to_string (duplicates) + " duplicate faces");
+  }
+  if (s.numFaces () == 0)
+    throw SurfaceError (where (s) + ": no valid faces left (all " + std::to_string (degenerate + duplicates) +
+                        " faces were degenerate or duplicates)");
+
+  // Non-manifold edges (shared by more than two faces): keep the first face that
+  // uses the edge in each direction and drop the others, which opens a small
+  // boundary but keeps every vertex and its index.
+  std::unordered_map<std::uint64_t, std::vector<int>> edge_faces;
+  for (int f = 0; f < s.numFaces (); ++f)
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = s.faces (f, k), b = s.faces (f, (k + 1) % 3);
+      edge_faces[edgeKey (std::min (a, b), std::max (a, b))].push_back (f);
+    }
+  keep.assign (static_cast<std::size_t> (s.numFaces ()), true);
+  int non_manifold = 0;
+  for (const auto& [key, faces] : edge_faces)
+  {
+    if (faces.size () <= 2)
+      continue;
+    ++non_manifold;
+    const int lo = static_cast<int> (key >> 32);
+    bool have_forward = false, have_backward = false;
+    for (int f : faces)
+    {
+      if (!keep[static_cast<std::size_t> (f)])
+        continue;
+      bool forward = false;
+      for (int k = 0; k < 3; ++k)
+        forward = forward || (s.faces (f, k) == lo && s.faces (f, (k + 1) % 3) == static_cast<int> (key & 0xffffffffu));
+      bool& have = forward ? have_forward : have_backward;
+      if (have)
+        keep[static_cast<std::size_t> (f)] = false;
+      have = true;
+    }
+  }
+  if (non_manifold > 0)
+  {
+    const int dropped = static_cast<int> (std::count (keep.begin (), keep.end (), false));
+    if (!options.drop_non_manifold_faces)
+      throw SurfaceError (where (s) + ": " + std::to_string (non_manifold) +
+                          " non-manifold edges (shared by more than two faces)");
+    keepFaces (s, keep);
+    report.non_manifold_faces_dropped = dropped;
+    report.notes.push_back ("dropped " + std::to_string (dropped) + " faces at " + std::to_string (non_manifold) +
+                            " non-manifold edges");
+  }
+
+  // Orientation: every edge used at most once in each direction.
+  std::unordered_map<std::uint64_t, int> directed;
+  for (int f = 0; f < s.numFaces (); ++f)
+    for (int k = 0; k < 3; ++k)
+      ++directed[edgeKey (s.faces (f, k), s.faces (f, (k + 1) % 3))];
+  int misoriented = 0;
+  for (const auto& e : directed)
+    if (e.second > 1)
+      ++misoriented;
+  if (misoriented > 0)
+    throw SurfaceError (where (s) + ": " + std::to_string (misoriented) +
+                        " edges used twice in the same direction (inconsistently oriented or non-manifold faces)");
+
+  // Isolated vertices.
+  std::vector<bool> used (static_cast<std::size_t> (s.numVertices ()), false);
+  for (int f = 0; f < s.numFaces (); ++f)
+    for (int k = 0; k < 3; ++k)
+      used[static_cast<std::size_t> (s.faces (f, k))] = true;
+  const int isolated = static_cast<int> (std::count (used.begin (), used.end (), false));
+  if (isolated > 0)
+  {
+    if (options.remove_isolated_vertices)
+    {
+      keepVertices (s, used);
+      report.isolated_vertices_removed = isolated;
+      report.notes.push_back ("removed " + std::to_string (isolated) + " isolated vertices");
+    }
+    else
+    {
+      report.isolated_vertices_kept = isolated;
+      report.notes.push_back ("kept " + std::to_string (isolated) +
+                              " isolated vertices (zero area; geodesics reach them through their nearest mesh vertex)");
+    }
+  }
+
+  // Connected components, counted over vertices that are in some face.
+  int label_count = 1;
+  const auto label = connectedComponents (s, &label_count);
+  std::vector<int> sizes (static_cast<std::size_t> (label_count), 0);
+  used.resize (static_cast<std::size_t> (s.numVertices ()));
+  std::fill (used.begin (), used.end (), false);
+  for (int f = 0; f < s.numFaces (); ++f)
+    for (int k = 0; k < 3; ++k)
+      used[static_cast<std::size_t> (s.faces (f, k))] = true;
+  for (std::size_t i = 0; i < label.size (); ++i)
+    if (used[i])
+      ++sizes[static_cast<std::size_t> (label[i])];
+  const int count = static_cast<int> (std::count_if (sizes.begin (), sizes.end (), [] (int z) { return z > 0; }));
+  report.components = count;
+  if (count > 1)
+  {
+    const int largest = static_cast<int> (std::max_element (sizes.begin (), sizes.end ()) - sizes.begin ());
+    const int removed = static_cast<int> (std::count (used.begin (), used.end (), true)) -
+                        sizes[static_cast<std::size_t> (largest)];
+    if (!options.keep_largest_component)
+      throw SurfaceError (where (s) + ": " + std::to_string (count) + " connected components (" +
+                          std::to_string (removed) +
+                          " vertices outside the largest); enable keep_largest_component to drop them");
+    std::vector<bool> keep_vertex (label.size ());
+    for (std::size_t i = 0; i < label.size (); ++i)
+      keep_vertex[i] = label[i] == largest || !used[i]; // isolated vertices follow their own rule
+    keepVertices (s, keep_vertex);
+    report.component_vertices_removed = removed;
+    report.notes.push_back ("kept the largest of " + std::to_string (count) + " components, removed " +
+                            std::to_string (removed) + " vertices");
+  }
+  return report;
+}
+
+} // namespace sgsoft
+} // namespace pcl
