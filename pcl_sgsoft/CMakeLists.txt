@@ -12,14 +12,15 @@ add_library(pcl_sgsoft SHARED
   src/geodesics/graph_geodesics.cpp
   src/geodesics/farthest_point_sampling.cpp
   src/geodesics/grouping.cpp
-  #src/eval/geodesic_error.cpp
-  #src/eval/benchmark_dataset.cpp
-  #src/eval/distance_cache.cpp
-  #src/eval/descriptor_method.cpp
-  #src/eval/pcl_baselines.cpp
-  #src/eval/nearest_neighbour.cpp
-  #src/eval/evaluation.cpp
-  #src/eval/report.cpp
+  src/registration/descriptor_matching.cpp
+  src/eval/geodesic_error.cpp
+  src/eval/benchmark_dataset.cpp
+  src/eval/distance_cache.cpp
+  src/eval/descriptor_method.cpp
+  src/eval/pcl_baselines.cpp
+  src/eval/curve_plot.cpp
+  src/eval/evaluation.cpp
+  src/eval/report.cpp
 )
 add_library(pcl_sgsoft::pcl_sgsoft ALIAS pcl_sgsoft)
 
@@ -29,7 +30,8 @@ target_include_directories(pcl_sgsoft PUBLIC
 target_include_directories(pcl_sgsoft SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 target_link_libraries(pcl_sgsoft
   PUBLIC Eigen3::Eigen ${PCL_LIBRARIES}
-  PRIVATE CGAL::CGAL CGAL::Eigen3_support nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE CGAL::CGAL CGAL::Eigen3_support
+          VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::RenderingFreeType nlohmann_json::nlohmann_json Threads::Threads)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(pcl_sgsoft PRIVATE OpenMP::OpenMP_CXX)
 endif()

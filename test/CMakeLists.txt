@@ -1,0 +1,45 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Shapes and datasets generated for tests; the benchmark meshes are never used here.
+add_library(sgsoft_test_support STATIC support/test_shapes.cpp support/tiny_benchmark.cpp)
+target_link_libraries(sgsoft_test_support PUBLIC pcl_sgsoft CGAL::CGAL)
+
+set(SGSOFT_TESTS
+  test_surface_io
+  test_surface_properties
+  test_geodesics
+  test_sampling_grouping
+  test_matching_metric
+  test_evaluation
+)
+foreach(name ${SGSOFT_TESTS})
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE sgsoft_test_support GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endforeach()
+
+# An independent implementation of the metric, used to check the harness's saved maps.
+add_executable(independent_metric tools/independent_metric.cpp)
+target_link_libraries(independent_metric PRIVATE pcl_sgsoft nlohmann_json::nlohmann_json)
+
+add_executable(make_tiny_benchmark tools/make_tiny_benchmark.cpp)
+target_link_libraries(make_tiny_benchmark PRIVATE sgsoft_test_support)
+
+# The harness end to end: run sgsoft_eval with --save-maps, then re-score the maps independently.
+add_test(NAME harness_maps_match_independent_metric
+  COMMAND ${CMAKE_COMMAND}
+    -DEVAL=$<TARGET_FILE:sgsoft_eval> -DCHECK=$<TARGET_FILE:independent_metric>
+    -DMAKE=$<TARGET_FILE:make_tiny_benchmark> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/harness_check
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/harness_check.cmake)
+
+add_test(NAME eval_rejects_unknown_method COMMAND sgsoft_eval --method nope --dataset .)
+set_tests_properties(eval_rejects_unknown_method PROPERTIES WILL_FAIL TRUE)
+
+# find_package(pcl_sgsoft) from a separate project against an installed copy.
+add_test(NAME consumer_project_builds_against_install
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer_check
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_check.cmake)
+set_tests_properties(consumer_project_builds_against_install PROPERTIES TIMEOUT 900)

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -68,6 +69,22 @@ assemble (const std::string& path, const std::vector<Eigen::Vector3d>& points,
   return s;
 }
 
+/** Reads three coordinates with strtod, which (unlike iostreams) accepts "nan" and "inf",
+ * so such files reach validation and get its clear error instead of a parse error. */
+bool
+readPoint (const char* text, Eigen::Vector3d& p)
+{
+  char* end = nullptr;
+  for (int k = 0; k < 3; ++k)
+  {
+    p[k] = std::strtod (text, &end);
+    if (end == text)
+      return false;
+    text = end;
+  }
+  return true;
+}
+
 /** Next line that is not empty and not a comment. */
 bool
 nextDataLine (std::istream& in, std::string& line)
@@ -111,9 +128,8 @@ readOff (const std::string& path)
     if (!nextDataLine (in, line))
       throw SurfaceError (path + ": file ends after " + std::to_string (i) + " of " + std::to_string (nv) +
                           " vertices");
-    std::istringstream ls (line);
     Eigen::Vector3d p;
-    if (!(ls >> p.x () >> p.y () >> p.z ()))
+    if (!readPoint (line.c_str (), p))
       throw SurfaceError (path + ": vertex " + std::to_string (i) + " does not have three coordinates");
     points[static_cast<std::size_t> (i)] = p;
   }
@@ -156,7 +172,7 @@ readObj (const std::string& path)
     if (tag == "v")
     {
       Eigen::Vector3d p;
-      if (!(ls >> p.x () >> p.y () >> p.z ()))
+      if (!readPoint (line.c_str () + line.find ('v') + 1, p))
         throw SurfaceError (path + ":" + std::to_string (line_no) + ": vertex without three coordinates");
       points.push_back (p);
     }

@@ -1,0 +1,68 @@
+/**
+ * \file benchmark_dataset.h
+ * \brief Benchmark folders with ground truth (FAUST_r, FAUST_a, TOSCA and any folder of the same layout).
+ */
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace pcl {
+namespace sgsoft {
+
+/** \brief One shape of a benchmark and its ground-truth files. */
+struct BenchmarkShape
+{
+  std::string name;        ///< file name without extension, e.g. "tr_reg_080"
+  std::string mesh_path;
+  std::string gt_path;     ///< NAME.vts: line k is the vertex of this shape on the common index set
+  std::string sym_gt_path; ///< NAME.sym.vts (the mirrored correspondence), empty when absent
+  std::string shape_class; ///< name without its trailing digits ("tr_reg_", "cat"): pairs stay within a class
+  bool training = false;   ///< FAUST training shapes tr_reg_000..079, never used as test shapes
+};
+
+/** \brief An ordered pair of shapes (indices into BenchmarkDataset::shapes). */
+struct ShapePair
+{
+  int source = 0;
+  int target = 0;
+};
+
+/** \brief The shapes of a benchmark folder.
+ *
+ * Layout: meshes in DIR/vtx_5k, DIR/shapes_test, DIR/shapes or DIR itself;
+ * ground truth in MESHDIR/corres or DIR/corres, one NAME.vts per shape.
+ */
+struct BenchmarkDataset
+{
+  std::string name; ///< the folder's name
+  std::string root;
+  std::vector<BenchmarkShape> shapes;
+
+  /** \brief Opens a benchmark folder. \throws std::runtime_error naming what is missing. */
+  static BenchmarkDataset
+  open (const std::string& dir);
+
+  /** \brief All ordered pairs of distinct test (non-training) shapes of the same class. */
+  std::vector<ShapePair>
+  testPairs () const;
+
+  /** \brief All ordered pairs of distinct training shapes of the same class (for tuning baselines). */
+  std::vector<ShapePair>
+  trainingPairs () const;
+
+  /** \brief Whether any shape has a symmetric ground truth. */
+  bool
+  hasSymmetricGroundTruth () const;
+};
+
+/** \brief \a count pairs spread evenly over \a pairs (all of them when count <= 0 or too large). */
+std::vector<ShapePair>
+evenlySpacedPairs (const std::vector<ShapePair>& pairs, int count);
+
+/** \brief Reads a .vts file (1-based vertex indices, one per line) as 0-based indices. */
+std::vector<int>
+readVts (const std::string& path);
+
+} // namespace sgsoft
+} // namespace pcl

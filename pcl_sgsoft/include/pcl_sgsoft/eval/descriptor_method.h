@@ -1,0 +1,64 @@
+/**
+ * \file descriptor_method.h
+ * \brief The one interface correspondence methods implement for the benchmark harness.
+ */
+#pragma once
+
+#include <pcl_sgsoft/mesh/surface.h>
+#include <pcl_sgsoft/registration/descriptor_matching.h>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace pcl {
+namespace sgsoft {
+
+/** \brief Settings a method may use; each method documents which. */
+struct MethodOptions
+{
+  double radius = 0.0;    ///< support radius in units of sqrt(area); 0 = the method's tuned default
+  std::string model_path; ///< learned methods: the model file; empty = the shipped default
+  int threads = 2;
+};
+
+/** \brief Per-vertex descriptors; correspondences are their nearest neighbours.
+ * Each shape is described on its own, so descriptors are computed once per shape. */
+class DescriptorMethod
+{
+public:
+  using Ptr = std::shared_ptr<DescriptorMethod>;
+  virtual ~DescriptorMethod () = default;
+
+  /** \brief Short name used on the command line and in reports. */
+  virtual std::string
+  name () const = 0;
+
+  /** \brief One descriptor row per vertex of \a surface (in its own coordinates). */
+  virtual DescriptorMatrix
+  compute (const Surface& surface) const = 0;
+
+  /** \brief How descriptors are compared. */
+  virtual DescriptorMetric
+  metric () const
+  {
+    return DescriptorMetric::Euclidean;
+  }
+};
+
+/** \brief Makes a method by name. \throws std::invalid_argument listing the known names. */
+DescriptorMethod::Ptr
+makeDescriptorMethod (const std::string& name, const MethodOptions& options = MethodOptions ());
+
+/** \brief Registers a method factory under \a name (the library registers its own at start-up). */
+void
+registerDescriptorMethod (const std::string& name,
+                          std::function<DescriptorMethod::Ptr (const MethodOptions&)> factory);
+
+/** \brief Names of all registered methods. */
+std::vector<std::string>
+descriptorMethodNames ();
+
+} // namespace sgsoft
+} // namespace pcl

@@ -1,0 +1,62 @@
+/**
+ * \file evaluation.h
+ * \brief The benchmark protocol: descriptors per shape, nearest neighbours per pair, geodesic error.
+ */
+#pragma once
+
+#include <pcl_sgsoft/eval/benchmark_dataset.h>
+#include <pcl_sgsoft/eval/descriptor_method.h>
+
+#include <string>
+#include <vector>
+
+namespace pcl {
+namespace sgsoft {
+
+/** \brief How a benchmark run is set up. */
+struct EvaluationOptions
+{
+  int max_pairs = 0;                ///< evenly spaced subset of this many pairs; 0 = all
+  bool training_split = false;      ///< evaluate on training pairs (for tuning baselines), never on test
+  std::vector<std::string> classes; ///< restrict to these shape classes (empty = all)
+  std::string save_maps_dir;        ///< write SRC__TGT.map files here when not empty
+  std::string cache_dir;            ///< geodesic cache; empty = no disk cache
+  bool progress = true;             ///< progress lines on stderr
+};
+
+/** \brief One evaluated pair. */
+struct PairResult
+{
+  std::string source, target;
+  double mean_error = 0.0;     ///< in units of sqrt(target area)
+  double sym_mean_error = -1;  ///< against the mirrored ground truth; -1 when there is none
+  bool flipped = false;        ///< closer to the mirrored ground truth than to the direct one
+  double seconds = 0.0;        ///< descriptors of both shapes + matching
+};
+
+/** \brief All results of one method on one dataset. */
+struct DatasetResult
+{
+  std::string method, dataset;
+  std::vector<PairResult> pairs;
+  double mean_error = 0.0;   ///< mean over all correspondences of all pairs (x1, not x100)
+  double median_error = 0.0; ///< median over all correspondences
+  std::vector<double> thresholds, curve;
+  double flip_rate = -1;     ///< fraction of pairs flipped; -1 without mirrored ground truth
+  double median_seconds = 0.0, mean_seconds = 0.0;
+};
+
+/** \brief Runs \a method on the pairs of \a dataset chosen by \a options. */
+DatasetResult
+evaluate (const DescriptorMethod& method, const BenchmarkDataset& dataset, const EvaluationOptions& options);
+
+/** \brief Writes a map file: one line per source vertex, the 0-based index of its target vertex. */
+void
+writeMap (const std::string& path, const std::vector<int>& map);
+
+/** \brief Reads a map file written by writeMap(). */
+std::vector<int>
+readMap (const std::string& path);
+
+} // namespace sgsoft
+} // namespace pcl

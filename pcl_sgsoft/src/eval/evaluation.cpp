@@ -1,0 +1,206 @@
+#include <pcl_sgsoft/eval/distance_cache.h>
+#include <pcl_sgsoft/eval/evaluation.h>
+#include <pcl_sgsoft/eval/geodesic_error.h>
+#include <pcl_sgsoft/mesh/surface_io.h>
+#include <pcl_sgsoft/mesh/surface_properties.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace pcl {
+namespace sgsoft {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double
+secondsSince (Clock::time_point start)
+{
+  return std::chrono::duration<double> (Clock::now () - start).count ();
+}
+
+/** What the harness keeps per shape: the surface, its descriptors and their cost. */
+struct ShapeData
+{
+  Surface surface;
+  DescriptorMatrix descriptors;
+  double descriptor_seconds = 0.0;
+  std::vector<int> gt, sym_gt;
+};
+
+std::string
+formatEta (double seconds)
+{
+  std::ostringstream s;
+  const long t = std::lround (seconds);
+  s << t / 60 << "m" << std::setw (2) << std::setfill ('0') << t % 60 << "s";
+  return s.str ();
+}
+
+} // namespace
+
+void
+writeMap (const std::string& path, const std::vector<int>& map)
+{
+  std::ofstream out (path);
+  if (!out)
+    throw std::runtime_error (path + ": cannot write map file");
+  for (int t : map)
+    out << t << '\n';
+}
+
+std::vector<int>
+readMap (const std::string& path)
+{
+  std::ifstream in (path);
+  if (!in)
+    throw std::runtime_error (path + ": cannot open map file");
+  std::vector<int> map;
+  long v;
+  while (in >> v)
+    map.push_back (static_cast<int> (v));
+  if (!in.eof ())
+    throw std::runtime_error (path + ": line " + std::to_string (map.size () + 1) + " is not an integer");
+  return map;
+}
+
+DatasetResult
+evaluate (const DescriptorMethod& method, const BenchmarkDataset& dataset, const EvaluationOptions& options)
+{
+  std::vector<ShapePair> pairs = options.training_split ? dataset.trainingPairs () : dataset.testPairs ();
+  if (!options.classes.empty ())
+  {
+    const auto wanted = [&] (int s) {
+      const auto& c = dataset.shapes[static_cast<std::size_t> (s)].shape_class;
+      return std::find (options.classes.begin (), options.classes.end (), c) != options.classes.end ();
+    };
+    pairs.erase (std::remove_if (pairs.begin (), pairs.end (), [&] (const ShapePair& p) { return !wanted (p.source); }),
+                 pairs.end ());
+  }
+  pairs = evenlySpacedPairs (pairs, options.max_pairs);
+  if (pairs.empty ())
+    throw std::runtime_error (dataset.root + ": no pairs to evaluate with these options");
+  if (!options.save_maps_dir.empty ())
+    fs::create_directories (options.save_maps_dir);
+
+  DatasetResult result;
+  result.method = method.name ();
+  result.dataset = dataset.name;
+  result.thresholds = defaultCurveThresholds ();
+
+  // Pairs sharing a target run together, so each all-pairs matrix is loaded once.
+  std::vector<std::size_t> order (pairs.size ());
+  for (std::size_t i = 0; i < order.size (); ++i)
+    order[i] = i;
+  std::stable_sort (order.begin (), order.end (),
+                    [&] (std::size_t a, std::size_t b) { return pairs[a].target < pairs[b].target; });
+
+  const GeodesicDistanceCache cache (options.cache_dir);
+  std::map<int, ShapeData> shapes;
+  auto shapeData = [&] (int index) -> ShapeData& {
+    auto it = shapes.find (index);
+    if (it != shapes.end ())
+      return it->second;
+    const auto& info = dataset.shapes[static_cast<std::size_t> (index)];
+    ShapeData d;
+    d.surface = loadSurface (info.mesh_path);
+    d.gt = readVts (info.gt_path);
+    if (!info.sym_gt_path.empty ())
+      d.sym_gt = readVts (info.sym_gt_path);
+    const auto start = Clock::now ();
+    d.descriptors = method.compute (d.surface);
+    d.descriptor_seconds = secondsSince (start);
+    if (d.descriptors.rows () != d.surface.numVertices ())
+      throw std::runtime_error (method.name () + " returned " + std::to_string (d.descriptors.rows ()) +
+                                " descriptors for " + info.mesh_path + " with " +
+                                std::to_string (d.surface.numVertices ()) + " vertices");
+    return shapes.emplace (index, std::move (d)).first->second;
+  };
+
+  std::vector<double> all_errors;
+  std::vector<PairResult> pair_results (pairs.size ());
+  int current_target = -1;
+  std::shared_ptr<const DistanceMatrix> target_distances;
+  double target_sqrt_area = 1.0;
+  const auto run_start = Clock::now ();
+  std::size_t done = 0;
+  for (std::size_t i : order)
+  {
+    const ShapePair& p = pairs[i];
+    const auto& src_info = dataset.shapes[static_cast<std::size_t> (p.source)];
+    const auto& tgt_info = dataset.shapes[static_cast<std::size_t> (p.target)];
+    ShapeData& src = shapeData (p.source);
+    ShapeData& tgt = shapeData (p.target);
+    if (p.target != current_target)
+    {
+      target_distances = cache.allPairs (tgt_info.mesh_path, tgt.surface, [&] (int d, int n) {
+        if (options.progress && d == n)
+          std::cerr << "  geodesics of " << tgt_info.name << ": " << n << " sources solved\n";
+      });
+      target_sqrt_area = std::sqrt (totalArea (tgt.surface));
+      current_target = p.target;
+    }
+
+    const auto match_start = Clock::now ();
+    const auto nn = exactNearestNeighbours (src.descriptors, tgt.descriptors, method.metric ());
+    const double match_seconds = secondsSince (match_start);
+
+    PairResult& r = pair_results[i];
+    r.source = src_info.name;
+    r.target = tgt_info.name;
+    r.seconds = src.descriptor_seconds + tgt.descriptor_seconds + match_seconds;
+    const auto errors = geodesicErrors (*target_distances, target_sqrt_area, nn.index, src.gt, tgt.gt);
+    r.mean_error = mean (errors);
+    all_errors.insert (all_errors.end (), errors.begin (), errors.end ());
+    if (!src.sym_gt.empty ())
+    {
+      r.sym_mean_error = mean (geodesicErrors (*target_distances, target_sqrt_area, nn.index, src.sym_gt, tgt.gt));
+      r.flipped = r.sym_mean_error < r.mean_error;
+    }
+    if (!options.save_maps_dir.empty ())
+      writeMap ((fs::path (options.save_maps_dir) / (r.source + "__" + r.target + ".map")).string (), nn.index);
+
+    ++done;
+    if (options.progress)
+    {
+      const double elapsed = secondsSince (run_start);
+      std::cerr << "[" << done << "/" << pairs.size () << "] " << method.name () << " " << r.source << " -> "
+                << r.target << "  error x100 " << std::fixed << std::setprecision (2) << 100.0 * r.mean_error
+                << (r.flipped ? "  (flipped)" : "") << "  ETA "
+                << formatEta (elapsed / static_cast<double> (done) * static_cast<double> (pairs.size () - done))
+                << std::defaultfloat << "\n";
+    }
+  }
+
+  result.pairs = pair_results;
+  result.mean_error = mean (all_errors);
+  result.median_error = median (all_errors);
+  result.curve = errorCurve (all_errors, result.thresholds);
+  std::vector<double> seconds;
+  int flipped = 0, with_sym = 0;
+  for (const auto& r : result.pairs)
+  {
+    seconds.push_back (r.seconds);
+    if (r.sym_mean_error >= 0)
+    {
+      ++with_sym;
+      flipped += r.flipped ? 1 : 0;
+    }
+  }
+  result.flip_rate = with_sym > 0 ? static_cast<double> (flipped) / with_sym : -1.0;
+  result.median_seconds = median (seconds);
+  result.mean_seconds = mean (seconds);
+  return result;
+}
+
+} // namespace sgsoft
+} // namespace pcl

@@ -1,0 +1,103 @@
+#include <pcl_sgsoft/eval/report.h>
+#include <pcl_sgsoft/eval/curve_plot.h>
+
+#include <nlohmann/json.hpp>
+
+#include <unistd.h>
+
+#include <chrono>
+#include <ctime>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <thread>
+
+namespace pcl {
+namespace sgsoft {
+
+std::string
+machineDescription ()
+{
+  char host[256] = {0};
+  gethostname (host, sizeof host - 1);
+  const std::time_t now = std::chrono::system_clock::to_time_t (std::chrono::system_clock::now ());
+  std::ostringstream s;
+  s << std::put_time (std::gmtime (&now), "%Y-%m-%d %H:%M UTC") << ", " << host << ", "
+    << std::thread::hardware_concurrency () << " cores";
+  return s.str ();
+}
+
+void
+writeJsonReport (const std::string& path, const std::vector<DatasetResult>& results)
+{
+  nlohmann::json doc;
+  doc["machine"] = machineDescription ();
+  doc["metric"] = "mean geodesic error on the target / sqrt(target area); summaries also x100";
+  for (const auto& r : results)
+  {
+    nlohmann::json j;
+    j["method"] = r.method;
+    j["dataset"] = r.dataset;
+    j["pairs"] = r.pairs.size ();
+    j["mean_error"] = r.mean_error;
+    j["mean_error_x100"] = 100.0 * r.mean_error;
+    j["median_error_x100"] = 100.0 * r.median_error;
+    j["flip_rate"] = r.flip_rate >= 0 ? nlohmann::json (r.flip_rate) : nlohmann::json (nullptr);
+    j["median_seconds_per_pair"] = r.median_seconds;
+    j["mean_seconds_per_pair"] = r.mean_seconds;
+    j["curve"] = {{"thresholds", r.thresholds}, {"fraction", r.curve}};
+    nlohmann::json per_pair = nlohmann::json::array ();
+    for (const auto& p : r.pairs)
+      per_pair.push_back ({{"source", p.source},
+                           {"target", p.target},
+                           {"mean_error", p.mean_error},
+                           {"sym_mean_error", p.sym_mean_error >= 0 ? nlohmann::json (p.sym_mean_error) : nlohmann::json (nullptr)},
+                           {"flipped", p.flipped},
+                           {"seconds", p.seconds}});
+    j["per_pair"] = per_pair;
+    doc["results"].push_back (j);
+  }
+  std::ofstream out (path);
+  if (!out)
+    throw std::runtime_error (path + ": cannot write report");
+  out << doc.dump (2) << '\n';
+}
+
+std::string
+markdownTable (const std::vector<DatasetResult>& results)
+{
+  std::ostringstream s;
+  s << "| dataset | method | pairs | mean error x100 | median x100 | flip rate | time/pair (s, median) |\n"
+    << "|---|---|---:|---:|---:|---:|---:|\n";
+  s << std::fixed;
+  for (const auto& r : results)
+  {
+    s << "| " << r.dataset << " | " << r.method << " | " << r.pairs.size () << " | " << std::setprecision (2)
+      << 100.0 * r.mean_error << " | " << 100.0 * r.median_error << " | ";
+    if (r.flip_rate >= 0)
+      s << std::setprecision (1) << 100.0 * r.flip_rate << "%";
+    else
+      s << "n/a";
+    s << " | " << std::setprecision (3) << r.median_seconds << " |\n";
+  }
+  return s.str ();
+}
+
+void
+writeCurvePlot (const std::string& path, const std::vector<DatasetResult>& results)
+{
+  std::vector<PlotSeries> series;
+  for (const auto& r : results)
+  {
+    PlotSeries p;
+    p.label = r.dataset + " " + r.method;
+    for (double t : r.thresholds)
+      p.x.push_back (100.0 * t);
+    p.y = r.curve;
+    series.push_back (p);
+  }
+  drawLinePlot (path, series, "geodesic error / sqrt(area), x100", "fraction of correspondences");
+}
+
+} // namespace sgsoft
+} // namespace pcl

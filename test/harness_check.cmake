@@ -1,0 +1,21 @@
+# Runs the harness on a generated dataset and re-scores its saved maps independently.
+file(REMOVE_RECURSE ${WORK})
+execute_process(COMMAND ${MAKE} ${WORK}/data 3 1500 RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "make_tiny_benchmark failed")
+endif()
+execute_process(COMMAND ${EVAL} --method fpfh --dataset ${WORK}/data --save-maps ${WORK}/maps
+                        --report ${WORK}/report.json --cache ${WORK}/cache --quiet RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "sgsoft_eval failed")
+endif()
+foreach(f report.json report.md report.png maps/blob0__blob1.map)
+  if(NOT EXISTS ${WORK}/${f})
+    message(FATAL_ERROR "sgsoft_eval did not write ${f}")
+  endif()
+endforeach()
+execute_process(COMMAND ${CHECK} --dataset ${WORK}/data --maps ${WORK}/maps --report ${WORK}/report.json
+                        --tolerance 0.02 RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "independent metric disagrees with the harness")
+endif()

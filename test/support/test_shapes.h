@@ -1,0 +1,26 @@
+// Small shapes generated for tests (the benchmark meshes are never used in tests).
+#pragma once
+
+#include <pcl_sgsoft/mesh/surface.h>
+
+#include <string>
+
+namespace sgsoft_test {
+
+/** Unit-radius sphere: n Fibonacci points triangulated by their convex hull (a spherical Delaunay mesh). */
+pcl::sgsoft::Surface
+makeSphere (int n, double radius = 1.0);
+
+/** Flat nx x ny grid in the z = 0 plane, spacing h, two triangles per cell. */
+pcl::sgsoft::Surface
+makeGrid (int nx, int ny, double h = 1.0);
+
+/** A fresh empty directory under the test's temporary area. */
+std::string
+freshDirectory (const std::string& name);
+
+/** Writes text to a file and returns its path. */
+std::string
+writeText (const std::string& path, const std::string& text);
+
+} // namespace sgsoft_test

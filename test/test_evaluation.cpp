@@ -1,0 +1,175 @@
+// Benchmark folders, pairs, the evaluation protocol and its reports, on a generated dataset.
+#include "support/test_shapes.h"
+#include "support/tiny_benchmark.h"
+
+#include <pcl_sgsoft/eval/evaluation.h>
+#include <pcl_sgsoft/eval/pcl_baselines.h>
+#include <pcl_sgsoft/eval/report.h>
+#include <pcl_sgsoft/mesh/surface_properties.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace fs = std::filesystem;
+using namespace pcl::sgsoft;
+
+namespace {
+
+/** Knows the answer: positions normalised for translation and scale, which the tiny dataset varies. */
+class OracleMethod : public DescriptorMethod
+{
+public:
+  std::string
+  name () const override
+  {
+    return "oracle";
+  }
+  DescriptorMatrix
+  compute (const Surface& surface) const override
+  {
+    Surface s = surface;
+    normalizeToUnitArea (s);
+    return s.vertices.cast<float> ();
+  }
+};
+
+} // namespace
+
+TEST (BenchmarkDataset, FindsShapesClassesAndPairs)
+{
+  const std::string dir = sgsoft_test::freshDirectory ("tiny_dataset");
+  sgsoft_test::writeTinyBenchmark (dir, 3);
+  const auto ds = BenchmarkDataset::open (dir);
+  ASSERT_EQ (ds.shapes.size (), 3u);
+  EXPECT_EQ (ds.shapes[0].shape_class, "blob");
+  EXPECT_TRUE (ds.hasSymmetricGroundTruth ());
+  EXPECT_EQ (ds.testPairs ().size (), 6u);
+  EXPECT_TRUE (ds.trainingPairs ().empty ());
+  EXPECT_EQ (evenlySpacedPairs (ds.testPairs (), 2).size (), 2u);
+  EXPECT_THROW (BenchmarkDataset::open (dir + "/missing"), std::runtime_error);
+}
+
+TEST (BenchmarkDataset, FaustSplitKeepsTrainingShapesOutOfTestPairs)
+{
+  const std::string dir = sgsoft_test::freshDirectory ("faust_like");
+  fs::create_directories (dir + "/vtx_5k/corres");
+  for (const char* name : {"tr_reg_000", "tr_reg_079", "tr_reg_080", "tr_reg_099"})
+  {
+    std::ofstream (dir + "/vtx_5k/" + name + ".off") << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+    std::ofstream (dir + "/vtx_5k/corres/" + name + ".vts") << "1\n2\n3\n";
+  }
+  const auto ds = BenchmarkDataset::open (dir);
+  const auto test = ds.testPairs ();
+  ASSERT_EQ (test.size (), 2u);
+  for (const auto& p : test)
+  {
+    EXPECT_FALSE (ds.shapes[p.source].training);
+    EXPECT_FALSE (ds.shapes[p.target].training);
+  }
+  EXPECT_EQ (ds.trainingPairs ().size (), 2u);
+}
+
+TEST (ReadVts, IsZeroBasedAndRejectsGarbage)
+{
+  const std::string dir = sgsoft_test::freshDirectory ("vts");
+  EXPECT_EQ (readVts (sgsoft_test::writeText (dir + "/a.vts", "1\n5\n3\n")), (std::vector<int>{0, 4, 2}));
+  EXPECT_THROW (readVts (sgsoft_test::writeText (dir + "/b.vts", "0\n")), std::runtime_error);
+  EXPECT_THROW (readVts (sgsoft_test::writeText (dir + "/c.vts", "1\nx\n")), std::runtime_error);
+  EXPECT_THROW (readVts (dir + "/none.vts"), std::runtime_error);
+}
+
+TEST (Evaluation, OracleScoresZeroWithoutFlipsAndSavesMaps)
+{
+  const std::string dir = sgsoft_test::freshDirectory ("tiny_eval");
+  sgsoft_test::writeTinyBenchmark (dir + "/data", 3);
+  EvaluationOptions o;
+  o.cache_dir = dir + "/cache";
+  o.save_maps_dir = dir + "/maps";
+  o.progress = false;
+  const auto r = evaluate (OracleMethod (), BenchmarkDataset::open (dir + "/data"), o);
+  EXPECT_EQ (r.pairs.size (), 6u);
+  EXPECT_NEAR (r.mean_error, 0.0, 1e-9);
+  EXPECT_EQ (r.flip_rate, 0.0);
+  EXPECT_NEAR (r.curve.front (), 1.0, 1e-9);
+  const auto map = readMap (dir + "/maps/blob1__blob2.map");
+  EXPECT_EQ (map.size (), 400u);
+  EXPECT_TRUE (fs::exists (dir + "/cache/geodesics")) << "geodesics are cached on disk";
+
+  // A second run reads the cache and gives the same figures.
+  const auto again = evaluate (OracleMethod (), BenchmarkDataset::open (dir + "/data"), o);
+  EXPECT_EQ (again.mean_error, r.mean_error);
+}
+
+TEST (Evaluation, MirroredOracleIsCountedAsFlipped)
+{
+  // Descriptors of a reflected shape: every pair matches the mirror image.
+  class Mirrored : public OracleMethod
+  {
+  public:
+    DescriptorMatrix
+    compute (const Surface& surface) const override
+    {
+      DescriptorMatrix d = OracleMethod::compute (surface);
+      if (calls_++ % 2 == 1)
+        d.col (0) *= -1.0f;
+      return d;
+    }
+
+  private:
+    mutable int calls_ = 0;
+  };
+  const std::string dir = sgsoft_test::freshDirectory ("tiny_flip");
+  sgsoft_test::writeTinyBenchmark (dir + "/data", 2);
+  EvaluationOptions o;
+  o.progress = false;
+  const auto r = evaluate (Mirrored (), BenchmarkDataset::open (dir + "/data"), o);
+  EXPECT_EQ (r.flip_rate, 1.0);
+  EXPECT_GT (r.mean_error, 0.1);
+}
+
+TEST (Reports, JsonMarkdownAndPlotAreWritten)
+{
+  const std::string dir = sgsoft_test::freshDirectory ("tiny_report");
+  sgsoft_test::writeTinyBenchmark (dir + "/data", 2);
+  EvaluationOptions o;
+  o.progress = false;
+  const auto r = evaluate (FpfhMethod (), BenchmarkDataset::open (dir + "/data"), o);
+  writeJsonReport (dir + "/r.json", {r});
+  writeCurvePlot (dir + "/r.png", {r});
+  const std::string table = markdownTable ({r});
+  EXPECT_NE (table.find ("| data | fpfh | 2 |"), std::string::npos) << table;
+  EXPECT_GT (fs::file_size (dir + "/r.json"), 100u);
+  std::ifstream png (dir + "/r.png", std::ios::binary);
+  char magic[4] = {0};
+  png.read (magic, 4);
+  EXPECT_EQ (std::string (magic + 1, 3), "PNG");
+}
+
+TEST (DescriptorMethods, RegistryKnowsBaselinesAndNamesUnknownOnes)
+{
+  EXPECT_EQ (makeDescriptorMethod ("fpfh")->name (), "fpfh");
+  EXPECT_EQ (makeDescriptorMethod ("shot")->name (), "shot");
+  try
+  {
+    makeDescriptorMethod ("nope");
+    FAIL ();
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE (std::string (e.what ()).find ("known: fpfh"), std::string::npos) << e.what ();
+  }
+}
+
+TEST (DescriptorMethods, BaselinesGiveOneFiniteRowPerVertex)
+{
+  const Surface s = sgsoft_test::makeSphere (800);
+  for (const char* name : {"fpfh", "shot"})
+  {
+    const auto d = makeDescriptorMethod (name)->compute (s);
+    EXPECT_EQ (d.rows (), s.numVertices ()) << name;
+    EXPECT_TRUE (d.allFinite ()) << name;
+    EXPECT_GT (d.norm (), 0.0f) << name;
+  }
+}

@@ -1,0 +1,138 @@
+// Heat-method and graph geodesics against closed-form distances.
+#include "support/test_shapes.h"
+
+#include <pcl_sgsoft/geodesics/graph_geodesics.h>
+#include <pcl_sgsoft/geodesics/heat_method.h>
+#include <pcl_sgsoft/mesh/surface_error.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace pcl::sgsoft;
+
+namespace {
+
+/** Mean of |d - exact| / exact over vertices with exact distance above \a min_distance. */
+template <typename Exact> double
+meanRelativeError (const Eigen::VectorXd& d, const Surface& s, Exact exact, double min_distance)
+{
+  double sum = 0;
+  int n = 0;
+  for (int i = 0; i < s.numVertices (); ++i)
+  {
+    const double e = exact (i);
+    if (e < min_distance)
+      continue;
+    sum += std::abs (d[i] - e) / e;
+    ++n;
+  }
+  return sum / n;
+}
+
+} // namespace
+
+TEST (HeatMethod, SphereMatchesGreatCircleDistances)
+{
+  const Surface s = sgsoft_test::makeSphere (5000);
+  const HeatMethodGeodesics heat (s);
+  for (int source : {0, 1234, 4321})
+  {
+    const Eigen::RowVector3d p = s.vertices.row (source);
+    const Eigen::VectorXd d = heat.distancesFrom (source);
+    const double err = meanRelativeError (
+        d, s, [&] (int i) { return std::acos (std::clamp (p.dot (s.vertices.row (i)), -1.0, 1.0)); }, 0.1);
+    EXPECT_LT (err, 0.02) << "source " << source;
+  }
+}
+
+TEST (HeatMethod, FlatGridMatchesEuclidean)
+{
+  const Surface g = sgsoft_test::makeGrid (60, 60, 1.0 / 59);
+  for (bool idt : {true, false})
+  {
+    HeatMethodOptions o;
+    o.intrinsic_delaunay = idt;
+    const HeatMethodGeodesics heat (g, o);
+    const int source = 30 * 60 + 30;
+    const Eigen::VectorXd d = heat.distancesFrom (source);
+    const double err = meanRelativeError (
+        d, g, [&] (int i) { return (g.vertices.row (i) - g.vertices.row (source)).norm (); }, 0.1);
+    EXPECT_LT (err, 0.02) << "intrinsic Delaunay " << idt;
+  }
+}
+
+TEST (HeatMethod, MultiSourceIsNearestSource)
+{
+  const Surface s = sgsoft_test::makeSphere (2000);
+  const HeatMethodGeodesics heat (s);
+  const Eigen::VectorXd a = heat.distancesFrom (10), b = heat.distancesFrom (1500);
+  const Eigen::VectorXd both = heat.distancesFrom (std::vector<int>{10, 1500});
+  // The heat method smooths distances near the two sources' Voronoi boundary, hence 5%.
+  const Eigen::VectorXd exact = a.cwiseMin (b);
+  EXPECT_LT ((both - exact).cwiseAbs ().mean () / exact.mean (), 0.05);
+  const DistanceMatrix m = heat.distanceMatrix ({10, 1500});
+  EXPECT_NEAR (m (1, 7), b[7], 1e-5);
+}
+
+TEST (HeatMethod, IsolatedVertexIsReachedThroughNearestVertex)
+{
+  Surface g = sgsoft_test::makeGrid (20, 20, 0.1);
+  g.vertices.conservativeResize (g.numVertices () + 1, 3);
+  g.vertices.row (g.numVertices () - 1) << 0.0, 0.0, 0.5; // 0.5 above vertex 0, in no face
+  const HeatMethodGeodesics heat (g);
+  const Eigen::VectorXd d = heat.distancesFrom (19); // far corner of the first row, 1.9 from vertex 0
+  EXPECT_NEAR (d[g.numVertices () - 1], d[0] + 0.5, 1e-9);
+}
+
+TEST (HeatMethod, RejectsPointClouds)
+{
+  Surface cloud = sgsoft_test::makeSphere (100);
+  cloud.faces.resize (0, 3);
+  EXPECT_THROW (HeatMethodGeodesics heat (cloud), SurfaceError);
+}
+
+TEST (HeatMethod, SourceOutOfRangeThrows)
+{
+  const HeatMethodGeodesics heat (sgsoft_test::makeGrid (5, 5));
+  EXPECT_THROW (heat.distancesFrom (25), std::out_of_range);
+  EXPECT_THROW (heat.distancesFrom (std::vector<int>{}), std::invalid_argument);
+}
+
+TEST (GraphGeodesics, PlaneCloudIsCloseToEuclidean)
+{
+  Surface cloud = sgsoft_test::makeGrid (40, 40, 1.0 / 39);
+  cloud.faces.resize (0, 3);
+  const GraphGeodesics graph (cloud, 8);
+  const int source = 20 * 40 + 20;
+  const Eigen::VectorXd d = graph.distancesFrom (source);
+  const double err = meanRelativeError (
+      d, cloud, [&] (int i) { return (cloud.vertices.row (i) - cloud.vertices.row (source)).norm (); }, 0.1);
+  EXPECT_LT (err, 0.10) << "graph paths overestimate by their zig-zag only";
+  EXPECT_GE (d.minCoeff (), 0.0);
+}
+
+TEST (GraphGeodesics, DisconnectedCloudIsRejected)
+{
+  // Two patches far apart: no 3-NN edge joins them.
+  Surface cloud = sgsoft_test::makeGrid (5, 10, 0.1);
+  cloud.faces.resize (0, 3);
+  cloud.vertices.bottomRows (25).rowwise () += Eigen::RowVector3d (100, 100, 100);
+  try
+  {
+    GraphGeodesics graph (cloud, 3);
+    FAIL () << "expected an error";
+  }
+  catch (const SurfaceError& e)
+  {
+    EXPECT_NE (std::string (e.what ()).find ("disconnected"), std::string::npos) << e.what ();
+  }
+}
+
+TEST (GeodesicSolverFactory, PicksHeatForMeshesAndGraphForClouds)
+{
+  Surface cloud = sgsoft_test::makeGrid (5, 5);
+  cloud.faces.resize (0, 3);
+  EXPECT_NE (dynamic_cast<GraphGeodesics*> (makeGeodesicSolver (cloud).get ()), nullptr);
+  EXPECT_NE (dynamic_cast<HeatMethodGeodesics*> (makeGeodesicSolver (sgsoft_test::makeGrid (5, 5)).get ()), nullptr);
+}
