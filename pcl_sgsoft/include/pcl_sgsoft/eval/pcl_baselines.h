@@ -12,7 +12,7 @@ namespace sgsoft {
 /** \brief Support radii in units of sqrt(surface area), chosen on FAUST_r training
  * shapes 000-079 only (scripts/tune_baselines.sh; see docs/BENCHMARKS.md). */
 constexpr double kFpfhDefaultRadius = 0.10;
-constexpr double kShotDefaultRadius = 0.15;
+constexpr double kShotDefaultRadius = 0.10;
 
 /** \brief Fast Point Feature Histograms (pcl::FPFHEstimationOMP), 33 values per vertex.
  * Normals come from the mesh (area-weighted) or, for clouds, from PCL's normal estimation. */

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Runs the PCL baselines (FPFH, SHOT) on every benchmark set with all test pairs and
+# writes one report per method into OUTDIR (JSON, Markdown table, PNG curves).
+#   scripts/run_baselines.sh [BUILD_DIR] [DATA_DIR] [OUTDIR]
+set -euo pipefail
+build=${1:-build}
+data=${2:-../shared/data}
+out=${3:-$build/benchmarks}
+mkdir -p "$out"
+for method in fpfh shot; do
+  "$build/apps/sgsoft_eval" --method "$method" \
+    --dataset "$data/FAUST_r" --dataset "$data/FAUST_a" --dataset "$data/TOSCA_Isometric" \
+    --report "$out/$method.json"
+done
+cat "$out"/*.md
