@@ -13,11 +13,14 @@ add_library(pcl_sgsoft SHARED
   src/geodesics/farthest_point_sampling.cpp
   src/geodesics/grouping.cpp
   src/registration/descriptor_matching.cpp
+  src/descriptors/laplacian.cpp
+  src/descriptors/spectral_descriptors.cpp
   src/eval/geodesic_error.cpp
   src/eval/benchmark_dataset.cpp
   src/eval/distance_cache.cpp
   src/eval/descriptor_method.cpp
   src/eval/pcl_baselines.cpp
+  src/eval/spectral_methods.cpp
   src/eval/curve_plot.cpp
   src/eval/evaluation.cpp
   src/eval/report.cpp

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs the PCL baselines (FPFH, SHOT) on every benchmark set with all test pairs and
+# Runs the baselines (PCL FPFH and SHOT; HKS and WKS) on every benchmark set with all test pairs and
 # writes one report per method into OUTDIR (JSON, Markdown table, PNG curves).
 #   scripts/run_baselines.sh [BUILD_DIR] [DATA_DIR] [OUTDIR]
 set -euo pipefail
@@ -7,7 +7,7 @@ build=${1:-build}
 data=${2:-../shared/data}
 out=${3:-$build/benchmarks}
 mkdir -p "$out"
-for method in fpfh shot; do
+for method in fpfh shot hks wks; do
   "$build/apps/sgsoft_eval" --method "$method" \
     --dataset "$data/FAUST_r" --dataset "$data/FAUST_a" --dataset "$data/TOSCA_Isometric" \
     --report "$out/$method.json"

@@ -85,6 +85,23 @@ TEST (HeatMethod, IsolatedVertexIsReachedThroughNearestVertex)
   EXPECT_NEAR (d[g.numVertices () - 1], d[0] + 0.5, 1e-9);
 }
 
+TEST (HeatMethod, FragmentHangingOnANonManifoldVertexIsReached)
+{
+  // A triangle touching the grid only at vertex 0 (a bowtie): split for CGAL, it is a separate piece.
+  Surface g = sgsoft_test::makeGrid (10, 10, 0.1);
+  const int n = g.numVertices ();
+  g.vertices.conservativeResize (n + 2, 3);
+  g.vertices.row (n) << -0.1, -0.05, 0.0;
+  g.vertices.row (n + 1) << -0.05, -0.1, 0.0;
+  g.faces.conservativeResize (g.numFaces () + 1, 3);
+  g.faces.row (g.numFaces () - 1) << 0, n + 1, n;
+  const HeatMethodGeodesics heat (g);
+  const Eigen::VectorXd d = heat.distancesFrom (99);
+  EXPECT_TRUE (d.allFinite ());
+  EXPECT_GT (d[n], d[0]);
+  EXPECT_LT (d[n], d[0] + 0.15);
+}
+
 TEST (HeatMethod, RejectsPointClouds)
 {
   Surface cloud = sgsoft_test::makeSphere (100);

@@ -1,5 +1,6 @@
 #include <pcl_sgsoft/eval/descriptor_method.h>
 #include <pcl_sgsoft/eval/pcl_baselines.h>
+#include <pcl_sgsoft/eval/spectral_methods.h>
 
 #include <map>
 #include <mutex>
@@ -18,6 +19,8 @@ registry ()
   static std::map<std::string, Factory> methods{
       {"fpfh", [] (const MethodOptions& o) { return std::make_shared<FpfhMethod> (o); }},
       {"shot", [] (const MethodOptions& o) { return std::make_shared<ShotMethod> (o); }},
+      {"hks", [] (const MethodOptions&) { return std::make_shared<SpectralMethod> (SpectralMethod::Kind::Hks); }},
+      {"wks", [] (const MethodOptions&) { return std::make_shared<SpectralMethod> (SpectralMethod::Kind::Wks); }},
   };
   return methods;
 }

@@ -16,7 +16,8 @@ namespace pcl {
 namespace sgsoft {
 namespace {
 
-constexpr char kMagic[8] = {'S', 'G', 'G', 'E', 'O', 'D', '0', '1'};
+// Bump the version when the solver changes, so stale entries are recomputed.
+constexpr char kMagic[8] = {'S', 'G', 'G', 'E', 'O', 'D', '0', '2'};
 
 struct Header
 {
@@ -51,6 +52,8 @@ readCached (const fs::path& file, std::uint64_t key, int n)
 std::vector<std::uint16_t>
 quantise (DistanceMatrix& d, float& scale)
 {
+  if (!d.allFinite ())
+    throw std::runtime_error ("geodesic distances are not all finite (unreachable vertices?)");
   scale = std::max (d.maxCoeff (), 1e-30f) / 65535.0f;
   std::vector<std::uint16_t> q (static_cast<std::size_t> (d.size ()));
   float* v = d.data ();
@@ -132,7 +135,15 @@ GeodesicDistanceCache::allPairs (const std::string& mesh_path, const Surface& su
       progress (s + 1, n);
   }
   float scale = 0;
-  const auto codes = quantise (*d, scale);
+  std::vector<std::uint16_t> codes;
+  try
+  {
+    codes = quantise (*d, scale);
+  }
+  catch (const std::exception& e)
+  {
+    throw std::runtime_error (mesh_path + ": " + e.what ());
+  }
   if (!file.empty ())
     writeCached (file, key, n, codes, scale);
   return d;

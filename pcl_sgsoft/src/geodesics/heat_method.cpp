@@ -1,6 +1,7 @@
 #include <pcl_sgsoft/geodesics/heat_method.h>
 #include <pcl_sgsoft/mesh/cgal_conversions.h>
 #include <pcl_sgsoft/mesh/surface_error.h>
+#include <pcl_sgsoft/mesh/surface_validation.h>
 #include <pcl_sgsoft/mesh/vertex_split.h>
 
 #include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
@@ -17,9 +18,11 @@ using IntrinsicDelaunaySolver = hm::Surface_mesh_geodesic_distances_3<CgalMesh, 
 
 /* The CGAL mesh differs from the input surface in two ways, both undone here:
  * non-manifold vertices are split into one copy per fan (CGAL's halfedge mesh
- * cannot hold them), and isolated vertices are left out (they would make the
- * heat operator singular); an isolated vertex is reached through its
- * Euclidean-nearest mesh vertex, plus the straight gap. */
+ * cannot hold them), and only the largest connected piece of the result is
+ * kept (isolated vertices would make the heat operator singular, and small
+ * fragments attached only through a non-manifold vertex would be unreachable).
+ * A vertex left out is reached through its Euclidean-nearest kept vertex, plus
+ * the straight gap. More than 5% of the vertices left out is an error. */
 struct HeatMethodGeodesics::Impl
 {
   CgalMesh mesh;
@@ -45,10 +48,22 @@ HeatMethodGeodesics::HeatMethodGeodesics (const Surface& surface, const HeatMeth
 
   std::vector<int> split_of;
   Surface split = splitNonManifoldVertices (surface, split_of);
+
+  // Only the largest connected piece of the split mesh goes to CGAL. Other pieces
+  // are fragments that hung on through non-manifold vertices (pinched skin in
+  // remeshed scans, a few vertices each) or isolated vertices.
+  int pieces = 0;
+  const std::vector<int> piece = connectedComponents (split, &pieces);
+  std::vector<int> piece_faces (static_cast<std::size_t> (pieces), 0);
+  for (int f = 0; f < split.numFaces (); ++f)
+    ++piece_faces[static_cast<std::size_t> (piece[static_cast<std::size_t> (split.faces (f, 0))])];
+  const int main_piece =
+      static_cast<int> (std::max_element (piece_faces.begin (), piece_faces.end ()) - piece_faces.begin ());
   std::vector<int> compact (static_cast<std::size_t> (split.numVertices ()), -1);
   for (int f = 0; f < split.numFaces (); ++f)
     for (int k = 0; k < 3; ++k)
-      compact[static_cast<std::size_t> (split.faces (f, k))] = 0;
+      if (piece[static_cast<std::size_t> (split.faces (f, k))] == main_piece)
+        compact[static_cast<std::size_t> (split.faces (f, k))] = 0;
   Surface used;
   used.origin = surface.origin;
   used.vertices.resize (std::count (compact.begin (), compact.end (), 0), 3);
@@ -61,12 +76,22 @@ HeatMethodGeodesics::HeatMethodGeodesics (const Surface& surface, const HeatMeth
       m.input_of.push_back (split_of[v]);
       m.cgal_of[static_cast<std::size_t> (split_of[v])].push_back (compact[v]);
     }
-  used.faces.resize (split.numFaces (), 3);
+  int main_faces = 0;
+  used.faces.resize (piece_faces[static_cast<std::size_t> (main_piece)], 3);
   for (int f = 0; f < split.numFaces (); ++f)
-    for (int k = 0; k < 3; ++k)
-      used.faces (f, k) = compact[static_cast<std::size_t> (split.faces (f, k))];
+    if (piece[static_cast<std::size_t> (split.faces (f, 0))] == main_piece)
+    {
+      for (int k = 0; k < 3; ++k)
+        used.faces (main_faces, k) = compact[static_cast<std::size_t> (split.faces (f, k))];
+      ++main_faces;
+    }
   if (used.numVertices () == 0)
     throw SurfaceError (surface.origin + ": the heat method needs at least one face");
+  const int detached = n - static_cast<int> (std::count_if (m.cgal_of.begin (), m.cgal_of.end (),
+                                                             [] (const std::vector<int>& c) { return !c.empty (); }));
+  if (detached > std::max (10, n / 20))
+    throw SurfaceError (surface.origin + ": " + std::to_string (detached) + " of " + std::to_string (n) +
+                        " vertices are joined to the largest piece only through non-manifold vertices");
 
   m.anchor.resize (static_cast<std::size_t> (n));
   m.gap.assign (static_cast<std::size_t> (n), 0.0);
@@ -130,6 +155,10 @@ HeatMethodGeodesics::distancesFrom (const std::vector<int>& sources) const
   for (int v = 0; v < numVertices (); ++v)
     if (m.cgal_of[static_cast<std::size_t> (v)].empty ())
       d[v] = d[m.anchor[static_cast<std::size_t> (v)]] + m.gap[static_cast<std::size_t> (v)];
+  // CGAL marks vertices it could not reach with the largest double.
+  if (!(d.array () < 1e300).all ())
+    throw SurfaceError ("heat method: " + std::to_string ((d.array () >= 1e300).count ()) +
+                        " vertices unreachable from the sources");
   return d;
 }
 

@@ -1,0 +1,40 @@
+/**
+ * \file laplacian.h
+ * \brief The cotangent Laplacian, lumped mass matrix and their smallest eigenpairs.
+ */
+#pragma once
+
+#include <pcl_sgsoft/mesh/surface.h>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+namespace pcl {
+namespace sgsoft {
+
+/** \brief Stiffness and mass of the linear finite-element Laplacian on a triangle mesh. */
+struct Laplacian
+{
+  Eigen::SparseMatrix<double> stiffness; ///< cotangent weights, positive semi-definite (L 1 = 0)
+  Eigen::VectorXd mass;                  ///< lumped (barycentric) vertex areas
+};
+
+/** \brief Builds the cotangent Laplacian of \a surface (faces only; isolated vertices get a tiny mass). */
+Laplacian
+cotangentLaplacian (const Surface& surface);
+
+/** \brief The \a count smallest eigenpairs of L phi = lambda M phi, M-orthonormal. */
+struct Eigenpairs
+{
+  Eigen::VectorXd values;  ///< ascending, the first is ~0
+  Eigen::MatrixXd vectors; ///< N x count, column k belongs to values[k]
+  Eigen::VectorXd mass;    ///< the lumped mass the vectors are orthonormal under
+};
+
+/** \brief Solves the generalised eigenproblem by shift-invert Lanczos (Spectra), one factorisation.
+ * \throws std::runtime_error when it does not converge. */
+Eigenpairs
+smallestEigenpairs (const Laplacian& laplacian, int count);
+
+} // namespace sgsoft
+} // namespace pcl
