@@ -15,6 +15,7 @@ add_library(pcl_sgsoft SHARED
   src/registration/descriptor_matching.cpp
   src/descriptors/laplacian.cpp
   src/descriptors/spectral_descriptors.cpp
+  src/descriptors/local_frame_descriptors.cpp
   src/eval/geodesic_error.cpp
   src/eval/benchmark_dataset.cpp
   src/eval/distance_cache.cpp

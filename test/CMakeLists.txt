@@ -12,6 +12,7 @@ set(SGSOFT_TESTS
   test_sampling_grouping
   test_matching_metric
   test_evaluation
+  test_descriptors
 )
 foreach(name ${SGSOFT_TESTS})
   add_executable(${name} ${name}.cpp)

@@ -73,3 +73,40 @@ writeText (const std::string& path, const std::string& text)
 }
 
 } // namespace sgsoft_test
+
+#include <Eigen/Geometry>
+
+namespace sgsoft_test {
+
+Surface
+makeBumpyShape (int n)
+{
+  Surface s = makeSphere (n);
+  for (int i = 0; i < s.numVertices (); ++i)
+  {
+    const Eigen::RowVector3d p = s.vertices.row (i);
+    const double r = 1.0 + 0.12 * std::sin (3 * p.x () + 0.5) * std::cos (2 * p.y ()) + 0.06 * std::sin (5 * p.z () + 1 + p.x ());
+    s.vertices.row (i) = r * Eigen::RowVector3d (p.x (), 0.7 * p.y (), 0.5 * p.z ());
+  }
+  return s;
+}
+
+Surface
+rigidlyMoved (const Surface& s, double scale)
+{
+  const Eigen::Matrix3d r = (Eigen::AngleAxisd (0.9, Eigen::Vector3d (1, 2, 3).normalized ())).toRotationMatrix ();
+  Surface out = s;
+  out.vertices = (scale * (s.vertices * r.transpose ())).rowwise () + Eigen::RowVector3d (3, -1, 2);
+  return out;
+}
+
+Surface
+mirrored (const Surface& s)
+{
+  Surface out = s;
+  out.vertices.col (0) *= -1.0;
+  out.faces.col (1).swap (out.faces.col (2));
+  return out;
+}
+
+} // namespace sgsoft_test

@@ -24,3 +24,19 @@ std::string
 writeText (const std::string& path, const std::string& text);
 
 } // namespace sgsoft_test
+
+namespace sgsoft_test {
+
+/** A bumpy ellipsoid with no symmetry (distinct eigenvalues, chiral local geometry). */
+pcl::sgsoft::Surface
+makeBumpyShape (int n);
+
+/** \a s rotated by a fixed rotation, scaled by \a scale and moved. */
+pcl::sgsoft::Surface
+rigidlyMoved (const pcl::sgsoft::Surface& s, double scale = 1.0);
+
+/** \a s reflected in the x = 0 plane (faces reoriented so normals stay outward). */
+pcl::sgsoft::Surface
+mirrored (const pcl::sgsoft::Surface& s);
+
+} // namespace sgsoft_test

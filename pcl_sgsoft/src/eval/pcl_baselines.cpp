@@ -5,7 +5,6 @@
 #include <pcl/features/fpfh_omp.h>
 #include <pcl/features/normal_3d_omp.h>
 #include <pcl/features/shot_omp.h>
-#include <pcl/kdtree/kdtree_flann.h>
 
 #include <cmath>
 
@@ -35,27 +34,6 @@ normalsOf (const Surface& surface, const pcl::PointCloud<pcl::PointXYZ>::Ptr& cl
 }
 
 } // namespace
-
-double
-surfaceScale (const Surface& surface)
-{
-  if (!surface.isPointCloud ())
-    return std::sqrt (totalArea (surface));
-  // A cloud: each point stands for a patch of about (spacing^2 * sqrt(3)/2), spacing = mean nearest-neighbour distance.
-  auto cloud = toPointCloud (surface);
-  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
-  tree.setInputCloud (cloud);
-  pcl::Indices idx;
-  std::vector<float> sq;
-  double spacing = 0;
-  for (const auto& p : *cloud)
-  {
-    tree.nearestKSearch (p, 2, idx, sq);
-    spacing += sq.size () > 1 ? std::sqrt (sq[1]) : 0.0;
-  }
-  spacing /= static_cast<double> (std::max<std::size_t> (1, cloud->size ()));
-  return std::sqrt (static_cast<double> (cloud->size ()) * spacing * spacing * std::sqrt (3.0) / 2.0);
-}
 
 FpfhMethod::FpfhMethod (const MethodOptions& options)
   : radius_ (options.radius > 0 ? options.radius : kFpfhDefaultRadius), threads_ (options.threads)

@@ -1,5 +1,9 @@
 #include <pcl_sgsoft/mesh/surface_properties.h>
 
+#include <pcl_sgsoft/mesh/pcl_conversions.h>
+
+#include <pcl/kdtree/kdtree_flann.h>
+
 #include <Eigen/Geometry>
 
 #include <cmath>
@@ -108,6 +112,27 @@ normalizeToUnitArea (Surface& s)
   const double scale = 1.0 / std::sqrt (area);
   s.vertices *= scale;
   return scale;
+}
+
+double
+surfaceScale (const Surface& surface)
+{
+  if (!surface.isPointCloud ())
+    return std::sqrt (totalArea (surface));
+  // A cloud: each point stands for a patch of about (spacing^2 * sqrt(3)/2), spacing = mean nearest-neighbour distance.
+  auto cloud = toPointCloud (surface);
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+  tree.setInputCloud (cloud);
+  pcl::Indices idx;
+  std::vector<float> sq;
+  double spacing = 0;
+  for (const auto& p : *cloud)
+  {
+    tree.nearestKSearch (p, 2, idx, sq);
+    spacing += sq.size () > 1 ? std::sqrt (sq[1]) : 0.0;
+  }
+  spacing /= static_cast<double> (std::max<std::size_t> (1, cloud->size ()));
+  return std::sqrt (static_cast<double> (cloud->size ()) * spacing * spacing * std::sqrt (3.0) / 2.0);
 }
 
 } // namespace sgsoft

@@ -51,9 +51,5 @@ private:
   int threads_;
 };
 
-/** \brief sqrt of the surface area: exact for meshes, estimated from point spacing for clouds. */
-double
-surfaceScale (const Surface& surface);
-
 } // namespace sgsoft
 } // namespace pcl

@@ -32,6 +32,10 @@ vertexNormals (const Surface& surface);
 Eigen::VectorXd
 meanCurvatureMagnitude (const Surface& surface);
 
+/** \brief sqrt of the surface area: exact for meshes, estimated from point spacing for clouds. */
+double
+surfaceScale (const Surface& surface);
+
 /** \brief Translates the surface to its area-weighted centroid and scales it to unit total area.
  * \return the scale factor applied (1 / sqrt(original area)). */
 double

@@ -1,0 +1,40 @@
+/**
+ * \file local_frame_descriptors.h
+ * \brief Local geometry at several radii, in right-handed local reference frames.
+ */
+#pragma once
+
+#include <pcl_sgsoft/mesh/surface.h>
+#include <pcl_sgsoft/registration/descriptor_matching.h>
+
+#include <vector>
+
+namespace pcl {
+namespace sgsoft {
+
+/** \brief Radii (in units of sqrt(area)) of the neighbourhoods described. */
+struct LocalFrameOptions
+{
+  std::vector<double> radii{0.03, 0.06, 0.12};
+};
+
+/** \brief Number of values per vertex for \a options (kLocalFrameValuesPerRadius per radius). */
+int
+localFrameDescriptorSize (const LocalFrameOptions& options = LocalFrameOptions ());
+
+constexpr int kLocalFrameValuesPerRadius = 12;
+
+/** \brief Moments of each vertex's neighbourhood in its local frame (n, x, n x x).
+ *
+ * n is the vertex normal (mesh) or an outward-oriented PCA normal (cloud); x is
+ * the dominant tangent direction of the neighbourhood, its sign fixed by the
+ * third moment along it; the third axis completes a right-handed frame. The
+ * values are therefore invariant to rotation, translation and uniform scale,
+ * while moments odd in the third axis change sign under a reflection: a
+ * mirrored shape is a different input, so left and right stay distinguishable.
+ */
+DescriptorMatrix
+localFrameDescriptors (const Surface& surface, const LocalFrameOptions& options = LocalFrameOptions ());
+
+} // namespace sgsoft
+} // namespace pcl
