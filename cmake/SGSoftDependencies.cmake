@@ -7,6 +7,7 @@ find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOImage Render
 find_package(CGAL 5.4 REQUIRED)
 find_package(OpenMP)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Torch REQUIRED)
 find_package(Threads REQUIRED)
 include(CGAL_Eigen3_support)
 if(NOT TARGET CGAL::Eigen3_support)

@@ -16,12 +16,22 @@ add_library(pcl_sgsoft SHARED
   src/descriptors/laplacian.cpp
   src/descriptors/spectral_descriptors.cpp
   src/descriptors/local_frame_descriptors.cpp
+  src/model/shape_inputs.cpp
+  src/model/model_config.cpp
+  src/model/sgsoft_network.cpp
+  src/model/sgsoft_model.cpp
+  src/field/correspondence_field.cpp
+  src/train/training_data.cpp
+  src/train/train_config.cpp
+  src/train/trainer.cpp
+  src/field/template_parts.cpp
   src/eval/geodesic_error.cpp
   src/eval/benchmark_dataset.cpp
   src/eval/distance_cache.cpp
   src/eval/descriptor_method.cpp
   src/eval/pcl_baselines.cpp
   src/eval/spectral_methods.cpp
+  src/eval/sgsoft_method.cpp
   src/eval/curve_plot.cpp
   src/eval/evaluation.cpp
   src/eval/report.cpp
@@ -34,10 +44,12 @@ target_include_directories(pcl_sgsoft PUBLIC
 target_include_directories(pcl_sgsoft SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 target_link_libraries(pcl_sgsoft
   PUBLIC Eigen3::Eigen ${PCL_LIBRARIES}
-  PRIVATE CGAL::CGAL CGAL::Eigen3_support
+  PRIVATE ${TORCH_LIBRARIES} CGAL::CGAL CGAL::Eigen3_support
           VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::RenderingFreeType nlohmann_json::nlohmann_json Threads::Threads)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(pcl_sgsoft PRIVATE OpenMP::OpenMP_CXX)
 endif()
 target_compile_definitions(pcl_sgsoft PUBLIC EIGEN_HAS_CXX17_OVERALIGN=0)
+# Where the shipped models live (the source tree; an install copies them to share/).
+target_compile_definitions(pcl_sgsoft PRIVATE SGSOFT_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
 target_compile_options(pcl_sgsoft PRIVATE -Wall -Wextra)

@@ -1,5 +1,6 @@
 #include <pcl_sgsoft/eval/descriptor_method.h>
 #include <pcl_sgsoft/eval/pcl_baselines.h>
+#include <pcl_sgsoft/eval/sgsoft_method.h>
 #include <pcl_sgsoft/eval/spectral_methods.h>
 
 #include <map>
@@ -21,6 +22,7 @@ registry ()
       {"shot", [] (const MethodOptions& o) { return std::make_shared<ShotMethod> (o); }},
       {"hks", [] (const MethodOptions&) { return std::make_shared<SpectralMethod> (SpectralMethod::Kind::Hks); }},
       {"wks", [] (const MethodOptions&) { return std::make_shared<SpectralMethod> (SpectralMethod::Kind::Wks); }},
+      {"sgsoft", [] (const MethodOptions& o) { return std::make_shared<SGSoftMethod> (o); }},
   };
   return methods;
 }

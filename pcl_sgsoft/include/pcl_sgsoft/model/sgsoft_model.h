@@ -1,0 +1,87 @@
+/**
+ * \file sgsoft_model.h
+ * \brief A trained SGSoft network: load, save, and describe shapes with unit descriptors.
+ */
+#pragma once
+
+#include <pcl_sgsoft/model/model_config.h>
+#include <pcl_sgsoft/registration/descriptor_matching.h>
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace pcl {
+namespace sgsoft {
+
+/** \brief A model file is missing, corrupt, of another version, or does not fit the input. */
+class ModelError : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/** \brief The SGSoft network with its configuration and input standardisation.
+ *
+ * One forward pass per shape gives one unit descriptor per vertex; correspondences
+ * are cosine nearest neighbours between two shapes' descriptors. The torch
+ * modules live behind this class, so including it does not pull in LibTorch.
+ */
+class SGSoftModel
+{
+public:
+  using Ptr = std::shared_ptr<SGSoftModel>;
+  using ConstPtr = std::shared_ptr<const SGSoftModel>;
+
+  /** \brief Format version written into model files; older or newer files are refused. */
+  static constexpr int kFormatVersion = 1;
+
+  /** \brief A freshly initialised network (parameters drawn from \a seed). */
+  explicit SGSoftModel (const ModelConfig& config, std::uint64_t seed = 0);
+  ~SGSoftModel ();
+
+  /** \brief Loads a model file. \throws ModelError naming the file and what is wrong with it. */
+  static Ptr
+  load (const std::string& path);
+
+  /** \brief Writes the model (configuration, metadata and parameters) to \a path. */
+  void
+  save (const std::string& path) const;
+
+  const ModelConfig&
+  config () const;
+
+  /** \brief Free-form JSON stored with the model (training data, steps, measured results). */
+  std::string metadata = "{}";
+
+  /** \brief Unit descriptors (one row per vertex) from precomputed inputs, in one forward pass. */
+  DescriptorMatrix
+  describe (const ShapeInputs& inputs) const;
+
+  /** \brief Computes the shape's inputs, then describe(inputs). */
+  DescriptorMatrix
+  describe (const Surface& surface) const;
+
+  /** \brief Number of trainable parameters. */
+  long
+  parameterCount () const;
+
+  /** \brief The torch side, for the trainer (defined in a private header). */
+  struct Impl;
+  Impl&
+  impl ()
+  {
+    return *impl_;
+  }
+  const Impl&
+  impl () const
+  {
+    return *impl_;
+  }
+
+private:
+  std::unique_ptr<Impl> impl_;
+};
+
+} // namespace sgsoft
+} // namespace pcl

@@ -1,0 +1,65 @@
+/**
+ * \file shape_inputs.h
+ * \brief Everything the network needs from one shape, computed once (no torch here).
+ */
+#pragma once
+
+#include <pcl_sgsoft/descriptors/local_frame_descriptors.h>
+#include <pcl_sgsoft/descriptors/spectral_descriptors.h>
+#include <pcl_sgsoft/geodesics/grouping.h>
+#include <pcl_sgsoft/mesh/surface.h>
+
+#include <string>
+
+namespace pcl {
+namespace sgsoft {
+
+/** \brief How a shape is turned into network inputs. Stored inside model files,
+ * because a model only works with the inputs it was trained on. */
+struct ShapeInputOptions
+{
+  int centres = 256;   ///< G: patch centres by geodesic farthest-point sampling
+  int group_size = 48; ///< M: vertices per patch
+  int ungroup_k = 3;   ///< k nearest centres per vertex
+  double ungroup_power = 2.0;
+  double ungroup_eps = 1e-4; ///< in (unit-area) distance^p units
+  SpectralOptions spectral;
+  LocalFrameOptions local;
+};
+
+/** \brief Number of per-vertex input channels for \a options. */
+int
+inputChannels (const ShapeInputOptions& options);
+
+/** \brief One shape, ready for the network. Distances are in units of sqrt(area). */
+struct ShapeInputs
+{
+  DescriptorMatrix features;       ///< N x C: log HKS, log WKS, local-frame moments
+  std::vector<int> centres;        ///< G centre vertices
+  IndexMatrix groups;              ///< G x M member vertices of each patch, nearest first
+  WeightMatrix group_distances;    ///< G x M distance of each member to its centre
+  UngroupingWeights ungroup;       ///< N x k centres and weights
+  DistanceMatrix centre_distances; ///< G x G
+  int numVertices () const { return static_cast<int> (features.rows ()); }
+};
+
+/** \brief Timings of computeShapeInputs(), for reports. */
+struct ShapeInputTimings
+{
+  double geodesics = 0, spectral = 0, local = 0;
+};
+
+/** \brief Computes the inputs of a validated surface (mesh: heat method; cloud: graph geodesics).
+ * Invariant to rotation, translation and uniform scale of the surface. */
+ShapeInputs
+computeShapeInputs (const Surface& surface, const ShapeInputOptions& options = ShapeInputOptions (),
+                    ShapeInputTimings* timings = nullptr);
+
+/** \brief Binary cache of ShapeInputs (per-shape preprocessing is the slow part of training). */
+void
+saveShapeInputs (const std::string& path, const ShapeInputs& inputs);
+ShapeInputs
+loadShapeInputs (const std::string& path);
+
+} // namespace sgsoft
+} // namespace pcl

@@ -1,0 +1,56 @@
+/**
+ * \file train_config.h
+ * \brief Every setting of a training run, read from one JSON file.
+ */
+#pragma once
+
+#include <pcl_sgsoft/model/model_config.h>
+#include <pcl_sgsoft/train/training_data.h>
+
+#include <string>
+
+namespace pcl {
+namespace sgsoft {
+
+/** \brief Which correspondence loss (the paper's Table 2 ablations). */
+enum class CorrespondenceLoss
+{
+  Soft, ///< InfoNCE weighted by the field S~ (the method)
+  Hard, ///< InfoNCE on the hard anchor only ("w/o S~")
+  Mse   ///< squared error between softmax(A / tau) and S~ ("MSE instead of contrastive")
+};
+
+/** \brief A training run. Paths are relative to the working directory. */
+struct TrainConfig
+{
+  std::uint64_t seed = 1;
+  int threads = 2;
+  std::string output;          ///< final model file
+  std::string checkpoint_dir;  ///< checkpoint.pt, latest.sgsoft, log
+  RegisteredSetOptions data;   ///< training shapes, template, field settings
+  std::vector<std::string> validation_shapes; ///< held-back training shapes, scored against the template
+  ModelConfig model;
+  int steps = 20000;
+  double lr = 2e-3, weight_decay = 1e-4, final_lr_fraction = 0.05;
+  int warmup_steps = 500;      ///< linear learning-rate warm-up
+  int part_only_steps = 1000;  ///< curriculum phase 1: part loss only
+  int blend_steps = 4000;      ///< curriculum phase 2: cosine blend-in of the correspondence and symmetry losses
+  int sample_vertices = 1024;
+  double temperature = 0.07, label_smoothing = 0.1;
+  double weight_soft = 0.3, weight_part = 0.6, weight_sym = 0.3;
+  CorrespondenceLoss loss = CorrespondenceLoss::Soft;
+  bool symmetry_loss = true;   ///< ablation "w/o symmetry loss" when false
+  int validate_every = 1000, checkpoint_every = 250, log_every = 10;
+};
+
+/** \brief Reads a configuration file. Shape lists accept ranges "tr_reg_001..tr_reg_069".
+ * \throws std::runtime_error naming the file and the bad field. */
+TrainConfig
+loadTrainConfig (const std::string& path);
+
+/** \brief Expands "prefix001..prefix069" into the names in between (zero padding kept); other names pass through. */
+std::vector<std::string>
+expandShapeNames (const std::vector<std::string>& names);
+
+} // namespace sgsoft
+} // namespace pcl

@@ -1,0 +1,31 @@
+/**
+ * \file trainer.h
+ * \brief Trains an SGSoft model from a TrainConfig, with checkpoints and resume.
+ */
+#pragma once
+
+#include <pcl_sgsoft/train/train_config.h>
+
+#include <string>
+
+namespace pcl {
+namespace sgsoft {
+
+/** \brief What a run measured. */
+struct TrainResult
+{
+  int steps = 0;                  ///< steps done in total (including before a resume)
+  double seconds = 0;             ///< wall time of this invocation
+  double first_loss = 0, last_loss = 0; ///< mean total loss over the first and last logged windows
+  double validation_error = -1;   ///< mean geodesic error x1 of validation shapes onto the template (-1: none)
+  std::string model_path;
+};
+
+/** \brief Runs (or resumes) training. Prints a progress line with the loss terms and an ETA to stderr,
+ * validates every validate_every steps, checkpoints every checkpoint_every steps into
+ * checkpoint_dir (a killed run resumes from there unless \a restart), and writes the final model. */
+TrainResult
+trainModel (const TrainConfig& config, bool restart = false);
+
+} // namespace sgsoft
+} // namespace pcl

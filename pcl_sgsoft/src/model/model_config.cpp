@@ -1,0 +1,99 @@
+#include <pcl_sgsoft/model/model_config.h>
+
+#include <nlohmann/json.hpp>
+
+#include <stdexcept>
+
+namespace pcl {
+namespace sgsoft {
+
+std::string
+modelConfigToJson (const ModelConfig& c)
+{
+  const auto& in = c.inputs;
+  nlohmann::json j{
+      {"inputs",
+       {{"centres", in.centres},
+        {"group_size", in.group_size},
+        {"ungroup_k", in.ungroup_k},
+        {"ungroup_power", in.ungroup_power},
+        {"ungroup_eps", in.ungroup_eps},
+        {"eigenpairs", in.spectral.eigenpairs},
+        {"hks_scales", in.spectral.hks_scales},
+        {"wks_energies", in.spectral.wks_energies},
+        {"hks_t_min", in.spectral.hks_t_min},
+        {"hks_t_max", in.spectral.hks_t_max},
+        {"wks_log_lambda_min", in.spectral.wks_log_lambda_min},
+        {"wks_log_lambda_max", in.spectral.wks_log_lambda_max},
+        {"local_radii", in.local.radii}}},
+      {"vertex_width", c.vertex_width},
+      {"token_width", c.token_width},
+      {"layers", c.layers},
+      {"heads", c.heads},
+      {"ffn_width", c.ffn_width},
+      {"descriptor_dim", c.descriptor_dim},
+      {"parts", c.parts},
+      {"distance_quantiles", c.distance_quantiles},
+      {"use_grouping", c.use_grouping},
+      {"use_geodesic_encoding", c.use_geodesic_encoding}};
+  return j.dump (2);
+}
+
+ModelConfig
+modelConfigFromJson (const std::string& text)
+{
+  nlohmann::json j;
+  try
+  {
+    j = nlohmann::json::parse (text);
+  }
+  catch (const std::exception& e)
+  {
+    throw std::runtime_error (std::string ("model configuration is not valid JSON: ") + e.what ());
+  }
+  ModelConfig c;
+  auto get = [] (const nlohmann::json& o, const char* key, auto& field) {
+    if (o.contains (key))
+      field = o.at (key).get<std::decay_t<decltype (field)>> ();
+  };
+  try
+  {
+    if (j.contains ("inputs"))
+    {
+      const auto& in = j["inputs"];
+      get (in, "centres", c.inputs.centres);
+      get (in, "group_size", c.inputs.group_size);
+      get (in, "ungroup_k", c.inputs.ungroup_k);
+      get (in, "ungroup_power", c.inputs.ungroup_power);
+      get (in, "ungroup_eps", c.inputs.ungroup_eps);
+      get (in, "eigenpairs", c.inputs.spectral.eigenpairs);
+      get (in, "hks_scales", c.inputs.spectral.hks_scales);
+      get (in, "wks_energies", c.inputs.spectral.wks_energies);
+      get (in, "hks_t_min", c.inputs.spectral.hks_t_min);
+      get (in, "hks_t_max", c.inputs.spectral.hks_t_max);
+      get (in, "wks_log_lambda_min", c.inputs.spectral.wks_log_lambda_min);
+      get (in, "wks_log_lambda_max", c.inputs.spectral.wks_log_lambda_max);
+      get (in, "local_radii", c.inputs.local.radii);
+    }
+    get (j, "vertex_width", c.vertex_width);
+    get (j, "token_width", c.token_width);
+    get (j, "layers", c.layers);
+    get (j, "heads", c.heads);
+    get (j, "ffn_width", c.ffn_width);
+    get (j, "descriptor_dim", c.descriptor_dim);
+    get (j, "parts", c.parts);
+    get (j, "distance_quantiles", c.distance_quantiles);
+    get (j, "use_grouping", c.use_grouping);
+    get (j, "use_geodesic_encoding", c.use_geodesic_encoding);
+  }
+  catch (const std::exception& e)
+  {
+    throw std::runtime_error (std::string ("model configuration has a field of the wrong type: ") + e.what ());
+  }
+  if (c.token_width % c.heads != 0 || c.layers < 1 || c.descriptor_dim < 1 || c.parts < 1 || c.inputs.centres < 1)
+    throw std::runtime_error ("model configuration out of range (token_width must divide by heads; sizes >= 1)");
+  return c;
+}
+
+} // namespace sgsoft
+} // namespace pcl

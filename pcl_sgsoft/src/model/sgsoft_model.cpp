@@ -1,0 +1,151 @@
+#include "sgsoft_model_impl.h"
+
+#include <filesystem>
+#include <fstream>
+
+namespace pcl {
+namespace sgsoft {
+namespace {
+
+const char* kFormatName = "pcl_sgsoft-model";
+
+std::string
+readString (torch::serialize::InputArchive& archive, const std::string& key)
+{
+  c10::IValue v;
+  archive.read (key, v);
+  return v.toStringRef ();
+}
+
+} // namespace
+
+SGSoftModel::SGSoftModel (const ModelConfig& config, std::uint64_t seed)
+{
+  torch::manual_seed (seed);
+  impl_.reset (new Impl (config));
+}
+
+SGSoftModel::~SGSoftModel () = default;
+
+const ModelConfig&
+SGSoftModel::config () const
+{
+  return impl_->config;
+}
+
+long
+SGSoftModel::parameterCount () const
+{
+  long n = 0;
+  for (const auto& p : impl_->network->parameters ())
+    n += p.numel ();
+  return n;
+}
+
+void
+SGSoftModel::save (const std::string& path) const
+{
+  torch::serialize::OutputArchive archive;
+  archive.write ("format", c10::IValue (std::string (kFormatName)));
+  archive.write ("version", c10::IValue (static_cast<int64_t> (kFormatVersion)));
+  archive.write ("config", c10::IValue (modelConfigToJson (impl_->config)));
+  archive.write ("metadata", c10::IValue (metadata));
+  torch::serialize::OutputArchive net;
+  impl_->network->save (net);
+  archive.write ("network", net);
+  // Write then rename, so a crash never leaves a half-written model under the final name.
+  const std::string tmp = path + ".part";
+  try
+  {
+    archive.save_to (tmp);
+  }
+  catch (const std::exception& e)
+  {
+    throw ModelError (path + ": cannot write model (" + e.what () + ")");
+  }
+  std::filesystem::rename (tmp, path);
+}
+
+SGSoftModel::Ptr
+SGSoftModel::load (const std::string& path)
+{
+  if (!std::filesystem::exists (path))
+    throw ModelError (path + ": model file not found");
+  torch::serialize::InputArchive archive;
+  try
+  {
+    archive.load_from (path);
+  }
+  catch (const std::exception&)
+  {
+    throw ModelError (path + ": not a readable model file (truncated or corrupt)");
+  }
+  std::string format;
+  int64_t version = -1;
+  std::string config_json, metadata;
+  try
+  {
+    format = readString (archive, "format");
+    c10::IValue v;
+    archive.read ("version", v);
+    version = v.toInt ();
+    config_json = readString (archive, "config");
+    metadata = readString (archive, "metadata");
+  }
+  catch (const std::exception&)
+  {
+    throw ModelError (path + ": not a pcl_sgsoft model (missing format, version or configuration)");
+  }
+  if (format != kFormatName)
+    throw ModelError (path + ": not a pcl_sgsoft model (format '" + format + "')");
+  if (version != kFormatVersion)
+    throw ModelError (path + ": model format version " + std::to_string (version) + ", this library reads version " +
+                      std::to_string (kFormatVersion));
+  ModelConfig config;
+  try
+  {
+    config = modelConfigFromJson (config_json);
+  }
+  catch (const std::exception& e)
+  {
+    throw ModelError (path + ": " + e.what ());
+  }
+  auto model = std::make_shared<SGSoftModel> (config);
+  model->metadata = metadata;
+  try
+  {
+    torch::serialize::InputArchive net;
+    archive.read ("network", net);
+    model->impl_->network->load (net);
+  }
+  catch (const std::exception&)
+  {
+    throw ModelError (path + ": network parameters missing or of the wrong shape for its configuration");
+  }
+  model->impl_->network->eval ();
+  return model;
+}
+
+DescriptorMatrix
+SGSoftModel::describe (const ShapeInputs& inputs) const
+{
+  const int expected = inputChannels (impl_->config.inputs);
+  if (inputs.features.cols () != expected)
+    throw ModelError ("shape inputs have " + std::to_string (inputs.features.cols ()) + " channels, the model expects " +
+                      std::to_string (expected));
+  torch::NoGradGuard no_grad;
+  const auto out = impl_->network->forward (toTensors (inputs));
+  const auto d = out.descriptors.contiguous ();
+  DescriptorMatrix result (d.size (0), d.size (1));
+  std::memcpy (result.data (), d.data_ptr<float> (), sizeof (float) * static_cast<std::size_t> (d.numel ()));
+  return result;
+}
+
+DescriptorMatrix
+SGSoftModel::describe (const Surface& surface) const
+{
+  return describe (computeShapeInputs (surface, impl_->config.inputs));
+}
+
+} // namespace sgsoft
+} // namespace pcl

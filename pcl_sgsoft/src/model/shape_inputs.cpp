@@ -1,0 +1,147 @@
+#include <pcl_sgsoft/geodesics/farthest_point_sampling.h>
+#include <pcl_sgsoft/model/shape_inputs.h>
+#include <pcl_sgsoft/mesh/surface_properties.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+namespace pcl {
+namespace sgsoft {
+namespace {
+
+double
+secondsSince (std::chrono::steady_clock::time_point t)
+{
+  return std::chrono::duration<double> (std::chrono::steady_clock::now () - t).count ();
+}
+
+constexpr char kInputsMagic[8] = {'S', 'G', 'I', 'N', 'P', 'U', 'T', '1'};
+
+template <typename M> void
+writeMatrix (std::ostream& out, const M& m)
+{
+  const std::int64_t r = m.rows (), c = m.cols ();
+  out.write (reinterpret_cast<const char*> (&r), sizeof r);
+  out.write (reinterpret_cast<const char*> (&c), sizeof c);
+  out.write (reinterpret_cast<const char*> (m.data ()), static_cast<std::streamsize> (r * c * sizeof (typename M::Scalar)));
+}
+
+template <typename M> void
+readMatrix (std::istream& in, M& m)
+{
+  std::int64_t r = 0, c = 0;
+  in.read (reinterpret_cast<char*> (&r), sizeof r);
+  in.read (reinterpret_cast<char*> (&c), sizeof c);
+  if (!in || r < 0 || c < 0 || r * c > (1ll << 32))
+    throw std::runtime_error ("corrupt shape-input file");
+  m.resize (r, c);
+  in.read (reinterpret_cast<char*> (m.data ()), static_cast<std::streamsize> (r * c * sizeof (typename M::Scalar)));
+}
+
+} // namespace
+
+int
+inputChannels (const ShapeInputOptions& o)
+{
+  return o.spectral.hks_scales + o.spectral.wks_energies + localFrameDescriptorSize (o.local);
+}
+
+ShapeInputs
+computeShapeInputs (const Surface& surface, const ShapeInputOptions& o, ShapeInputTimings* timings)
+{
+  ShapeInputTimings t;
+  Surface unit = surface;
+  normalizeToUnitArea (unit);
+  const int n = unit.numVertices ();
+  ShapeInputs in;
+
+  auto start = std::chrono::steady_clock::now ();
+  const auto solver = makeGeodesicSolver (unit);
+  const int g = std::min (o.centres, n);
+  const auto fps = farthestPointSampling (*solver, g);
+  in.centres = fps.centres;
+  const int m = std::min (o.group_size, n);
+  in.groups = groupVertices (fps.distances, m);
+  in.group_distances.resize (g, m);
+  for (int c = 0; c < g; ++c)
+    for (int k = 0; k < m; ++k)
+      in.group_distances (c, k) = std::max (0.0f, fps.distances (c, in.groups (c, k)));
+  in.ungroup = ungroupingWeights (fps.distances, std::min (o.ungroup_k, g), o.ungroup_power, o.ungroup_eps);
+  in.centre_distances.resize (g, g);
+  for (int a = 0; a < g; ++a)
+    for (int b = 0; b < g; ++b)
+      in.centre_distances (a, b) = a == b ? 0.0f : std::max (0.0f, 0.5f * (fps.distances (a, in.centres[b]) +
+                                                                          fps.distances (b, in.centres[a])));
+  t.geodesics = secondsSince (start);
+
+  start = std::chrono::steady_clock::now ();
+  const Eigenpairs eig = smallestEigenpairs (cotangentLaplacian (unit), o.spectral.eigenpairs);
+  const DescriptorMatrix hks = heatKernelSignature (eig, o.spectral).array ().max (1e-12f).log ().matrix ();
+  const DescriptorMatrix wks = waveKernelSignature (eig, o.spectral).array ().max (1e-12f).log ().matrix ();
+  t.spectral = secondsSince (start);
+
+  start = std::chrono::steady_clock::now ();
+  const DescriptorMatrix local = localFrameDescriptors (unit, o.local);
+  t.local = secondsSince (start);
+
+  in.features.resize (n, inputChannels (o));
+  in.features << hks, wks, local;
+  if (timings)
+    *timings = t;
+  return in;
+}
+
+void
+saveShapeInputs (const std::string& path, const ShapeInputs& in)
+{
+  std::ofstream out (path, std::ios::binary);
+  if (!out)
+    throw std::runtime_error (path + ": cannot write shape inputs");
+  out.write (kInputsMagic, 8);
+  writeMatrix (out, in.features);
+  writeMatrix (out, Eigen::Map<const Eigen::VectorXi> (in.centres.data (), static_cast<Eigen::Index> (in.centres.size ())));
+  writeMatrix (out, in.groups);
+  writeMatrix (out, in.group_distances);
+  writeMatrix (out, in.ungroup.centres);
+  writeMatrix (out, in.ungroup.weights);
+  writeMatrix (out, in.centre_distances);
+  if (!out)
+    throw std::runtime_error (path + ": write failed");
+}
+
+ShapeInputs
+loadShapeInputs (const std::string& path)
+{
+  std::ifstream in (path, std::ios::binary);
+  if (!in)
+    throw std::runtime_error (path + ": cannot open shape inputs");
+  char magic[8];
+  in.read (magic, 8);
+  if (!in || std::string (magic, 8) != std::string (kInputsMagic, 8))
+    throw std::runtime_error (path + ": not a shape-input file");
+  ShapeInputs s;
+  Eigen::VectorXi centres;
+  try
+  {
+    readMatrix (in, s.features);
+    readMatrix (in, centres);
+    readMatrix (in, s.groups);
+    readMatrix (in, s.group_distances);
+    readMatrix (in, s.ungroup.centres);
+    readMatrix (in, s.ungroup.weights);
+    readMatrix (in, s.centre_distances);
+  }
+  catch (const std::exception& e)
+  {
+    throw std::runtime_error (path + ": " + e.what ());
+  }
+  if (!in)
+    throw std::runtime_error (path + ": truncated shape-input file");
+  s.centres.assign (centres.data (), centres.data () + centres.size ());
+  return s;
+}
+
+} // namespace sgsoft
+} // namespace pcl

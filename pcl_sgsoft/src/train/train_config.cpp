@@ -1,0 +1,142 @@
+#include <pcl_sgsoft/train/train_config.h>
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+namespace pcl {
+namespace sgsoft {
+
+std::vector<std::string>
+expandShapeNames (const std::vector<std::string>& names)
+{
+  static const std::regex range ("(.*?)(\\d+)\\.\\.(.*?)(\\d+)");
+  std::vector<std::string> out;
+  for (const auto& n : names)
+  {
+    std::smatch m;
+    if (!std::regex_match (n, m, range) || m[1] != m[3])
+    {
+      out.push_back (n);
+      continue;
+    }
+    const int from = std::stoi (m[2]), to = std::stoi (m[4]);
+    const std::size_t width = m[2].length ();
+    for (int i = from; i <= to; ++i)
+    {
+      std::string digits = std::to_string (i);
+      if (digits.size () < width)
+        digits.insert (0, width - digits.size (), '0');
+      out.push_back (m[1].str () + digits);
+    }
+  }
+  return out;
+}
+
+TrainConfig
+loadTrainConfig (const std::string& path)
+{
+  std::ifstream in (path);
+  if (!in)
+    throw std::runtime_error (path + ": cannot open training configuration");
+  nlohmann::json j;
+  try
+  {
+    j = nlohmann::json::parse (in);
+  }
+  catch (const std::exception& e)
+  {
+    throw std::runtime_error (path + ": not valid JSON (" + e.what () + ")");
+  }
+  TrainConfig c;
+  std::string field_name;
+  auto get = [&] (const nlohmann::json& o, const char* key, auto& value) {
+    field_name = key;
+    if (o.contains (key))
+      value = o.at (key).get<std::decay_t<decltype (value)>> ();
+  };
+  try
+  {
+    get (j, "seed", c.seed);
+    get (j, "threads", c.threads);
+    get (j, "output", c.output);
+    get (j, "checkpoint_dir", c.checkpoint_dir);
+    get (j, "cache_dir", c.data.cache_dir);
+    get (j, "steps", c.steps);
+    get (j, "lr", c.lr);
+    get (j, "weight_decay", c.weight_decay);
+    get (j, "final_lr_fraction", c.final_lr_fraction);
+    get (j, "warmup_steps", c.warmup_steps);
+    get (j, "part_only_steps", c.part_only_steps);
+    get (j, "blend_steps", c.blend_steps);
+    get (j, "sample_vertices", c.sample_vertices);
+    get (j, "temperature", c.temperature);
+    get (j, "label_smoothing", c.label_smoothing);
+    get (j, "symmetry_loss", c.symmetry_loss);
+    get (j, "validate_every", c.validate_every);
+    get (j, "checkpoint_every", c.checkpoint_every);
+    get (j, "log_every", c.log_every);
+    if (j.contains ("weights"))
+    {
+      get (j["weights"], "soft", c.weight_soft);
+      get (j["weights"], "part", c.weight_part);
+      get (j["weights"], "sym", c.weight_sym);
+    }
+    std::string loss = "soft";
+    get (j, "loss", loss);
+    if (loss == "soft")
+      c.loss = CorrespondenceLoss::Soft;
+    else if (loss == "hard")
+      c.loss = CorrespondenceLoss::Hard;
+    else if (loss == "mse")
+      c.loss = CorrespondenceLoss::Mse;
+    else
+      throw std::runtime_error ("loss must be soft, hard or mse");
+    if (j.contains ("data"))
+    {
+      const auto& d = j["data"];
+      get (d, "dataset", c.data.dataset);
+      get (d, "template", c.data.template_shape);
+      get (d, "parts", c.data.parts);
+      get (d, "midline_radius", c.data.midline_radius);
+      std::vector<std::string> train, validation;
+      get (d, "train", train);
+      get (d, "validation", validation);
+      c.data.shapes = expandShapeNames (train);
+      c.validation_shapes = expandShapeNames (validation);
+    }
+    if (j.contains ("field"))
+    {
+      const auto& f = j["field"];
+      get (f, "k_base", c.data.field.k_base);
+      get (f, "k_min", c.data.field.k_min);
+      get (f, "k_max", c.data.field.k_max);
+      get (f, "alpha", c.data.field.alpha);
+      get (f, "sigma", c.data.field.sigma);
+      get (f, "adaptive_k", c.data.field.adaptive_k);
+      get (f, "saliency", c.data.field.saliency);
+      get (f, "same_part_mask", c.data.field.same_part_mask);
+    }
+    if (j.contains ("model"))
+      c.model = modelConfigFromJson (j["model"].dump ());
+  }
+  catch (const std::exception& e)
+  {
+    throw std::runtime_error (path + ": field '" + field_name + "': " + e.what ());
+  }
+  c.model.parts = c.data.parts;
+  if (c.data.dataset.empty () || c.data.template_shape.empty () || c.data.shapes.empty ())
+    throw std::runtime_error (path + ": data.dataset, data.template and data.train are required");
+  if (c.output.empty () || c.checkpoint_dir.empty ())
+    throw std::runtime_error (path + ": output and checkpoint_dir are required");
+  for (const auto& v : c.validation_shapes)
+    for (const auto& t : c.data.shapes)
+      if (v == t)
+        throw std::runtime_error (path + ": " + v + " is both a training and a validation shape");
+  return c;
+}
+
+} // namespace sgsoft
+} // namespace pcl

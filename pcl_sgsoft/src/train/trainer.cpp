@@ -1,0 +1,319 @@
+#include "../model/sgsoft_model_impl.h"
+
+#include <pcl_sgsoft/registration/descriptor_matching.h>
+#include <pcl_sgsoft/train/trainer.h>
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <random>
+
+namespace fs = std::filesystem;
+
+namespace pcl {
+namespace sgsoft {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct LossTerms
+{
+  torch::Tensor total, soft, part, sym;
+};
+
+/** The template-side tensors every step needs. */
+struct TemplateTensors
+{
+  torch::Tensor part_labels;      // N_T long
+  torch::Tensor mirror_part;      // P long
+  torch::Tensor lateral_part;     // P bool: the part has a distinct mirror
+  const CorrespondenceField* field = nullptr;
+};
+
+double
+learningRate (const TrainConfig& c, int step)
+{
+  if (step < c.warmup_steps)
+    return c.lr * (step + 1) / c.warmup_steps;
+  const double p = std::min (1.0, static_cast<double> (step - c.warmup_steps) / std::max (1, c.steps - c.warmup_steps));
+  return c.lr * (c.final_lr_fraction + (1.0 - c.final_lr_fraction) * 0.5 * (1.0 + std::cos (M_PI * p)));
+}
+
+/** Curriculum weight of the correspondence and symmetry terms: 0, then a cosine ramp to 1. */
+double
+blendWeight (const TrainConfig& c, int step)
+{
+  if (step < c.part_only_steps)
+    return 0.0;
+  if (c.blend_steps <= 0)
+    return 1.0;
+  const double p = std::min (1.0, static_cast<double> (step - c.part_only_steps) / c.blend_steps);
+  return 0.5 * (1.0 - std::cos (M_PI * p));
+}
+
+/** Dense S x N_T target rows of the field for anchors \a h. */
+torch::Tensor
+fieldRows (const CorrespondenceField& field, const std::vector<int>& h, long n_template)
+{
+  auto target = torch::zeros ({static_cast<long> (h.size ()), n_template});
+  auto acc = target.accessor<float, 2> ();
+  for (std::size_t r = 0; r < h.size (); ++r)
+    for (Eigen::SparseMatrix<float, Eigen::RowMajor>::InnerIterator it (field.weights, h[r]); it; ++it)
+      acc[static_cast<long> (r)][it.col ()] = it.value ();
+  return target;
+}
+
+LossTerms
+losses (const TrainConfig& c, const NetworkOutput& shape, const NetworkOutput& tmpl, const TemplateTensors& t,
+        const std::vector<int>& sample, const std::vector<int>& anchors, double blend)
+{
+  const auto idx = torch::tensor (std::vector<int64_t> (sample.begin (), sample.end ()), torch::kLong);
+  const auto h = torch::tensor (std::vector<int64_t> (anchors.begin (), anchors.end ()), torch::kLong);
+  const auto z = shape.descriptors.index_select (0, idx);
+  const auto a = torch::matmul (z, tmpl.descriptors.t ()); // S x N_T cosine similarities
+  const long n_t = tmpl.descriptors.size (0);
+
+  LossTerms l;
+  const auto ce = torch::nn::functional::CrossEntropyFuncOptions ().label_smoothing (c.label_smoothing);
+  const auto labels = t.part_labels.index_select (0, h);
+  l.part = 0.5 * (torch::nn::functional::cross_entropy (shape.part_logits.index_select (0, idx), labels, ce) +
+                  torch::nn::functional::cross_entropy (tmpl.part_logits, t.part_labels, ce));
+
+  const auto logp = torch::log_softmax (a / c.temperature, 1);
+  if (c.loss == CorrespondenceLoss::Hard)
+    l.soft = -logp.gather (1, h.unsqueeze (1)).mean ();
+  else
+  {
+    const auto target = fieldRows (*t.field, anchors, n_t);
+    if (c.loss == CorrespondenceLoss::Soft)
+      l.soft = -(target * logp).sum (1).mean ();
+    else
+      l.soft = (torch::softmax (a / c.temperature, 1) - target).pow (2).sum (1).mean ();
+  }
+
+  // Symmetry: similarity to the mirror part of the anchor's part is penalised (lateral parts only).
+  if (c.symmetry_loss)
+  {
+    const auto anchor_part = t.part_labels.index_select (0, h);
+    const auto mirror = t.mirror_part.index_select (0, anchor_part);
+    const auto lateral = t.lateral_part.index_select (0, anchor_part);
+    const auto mask = (t.part_labels.unsqueeze (0) == mirror.unsqueeze (1)).logical_and (lateral.unsqueeze (1)).to (torch::kFloat);
+    const auto count = mask.sum (1);
+    const auto rows = count > 0;
+    l.sym = rows.any ().item<bool> () ? ((mask * a).sum (1) / count.clamp_min (1.0)).masked_select (rows).mean ()
+                                      : torch::zeros ({});
+  }
+  else
+    l.sym = torch::zeros ({});
+  l.total = c.weight_part * l.part + blend * (c.weight_soft * l.soft + c.weight_sym * l.sym);
+  return l;
+}
+
+/** Mean geodesic error (x1) of each validation shape mapped onto the template, over anchored vertices. */
+double
+validate (SGSoftNetwork& net, const std::vector<InputTensors>& shapes, const std::vector<AnchoredShape>& info,
+          const InputTensors& tmpl_in, const TrainingTemplate& tmpl)
+{
+  if (shapes.empty ())
+    return -1;
+  torch::NoGradGuard no_grad;
+  net->eval ();
+  const auto t = net->forward (tmpl_in).descriptors.contiguous ();
+  DescriptorMatrix td (t.size (0), t.size (1));
+  std::memcpy (td.data (), t.data_ptr<float> (), sizeof (float) * static_cast<std::size_t> (t.numel ()));
+  double sum = 0;
+  long count = 0;
+  for (std::size_t s = 0; s < shapes.size (); ++s)
+  {
+    const auto d = net->forward (shapes[s]).descriptors.contiguous ();
+    DescriptorMatrix sd (d.size (0), d.size (1));
+    std::memcpy (sd.data (), d.data_ptr<float> (), sizeof (float) * static_cast<std::size_t> (d.numel ()));
+    const auto nn = exactNearestNeighbours (sd, td, DescriptorMetric::Cosine);
+    for (std::size_t v = 0; v < info[s].anchor.size (); ++v)
+      if (info[s].anchor[v] >= 0)
+      {
+        sum += (*tmpl.geodesics) (info[s].anchor[v], nn.index[v]) / tmpl.sqrt_area;
+        ++count;
+      }
+  }
+  net->train ();
+  return count ? sum / count : -1;
+}
+
+std::string
+formatDuration (double seconds)
+{
+  const long s = std::lround (std::max (0.0, seconds));
+  std::ostringstream o;
+  o << s / 3600 << "h" << std::setw (2) << std::setfill ('0') << (s / 60) % 60 << "m" << std::setw (2) << s % 60 << "s";
+  return o.str ();
+}
+
+} // namespace
+
+TrainResult
+trainModel (const TrainConfig& c, bool restart)
+{
+  const auto start = Clock::now ();
+  torch::set_num_threads (c.threads);
+  fs::create_directories (c.checkpoint_dir);
+  if (fs::path (c.output).has_parent_path ())
+    fs::create_directories (fs::path (c.output).parent_path ());
+
+  TrainingTemplate tmpl;
+  std::vector<AnchoredShape> train, val;
+  loadRegisteredSet (c.data, c.model.inputs, tmpl, train);
+  if (!c.validation_shapes.empty ())
+  {
+    RegisteredSetOptions vo = c.data;
+    vo.shapes = c.validation_shapes;
+    TrainingTemplate unused;
+    loadRegisteredSet (vo, c.model.inputs, unused, val);
+  }
+  std::cerr << "template " << tmpl.name << ": " << tmpl.surface.numVertices () << " vertices, " << tmpl.parts.count ()
+            << " parts, field " << tmpl.field.weights.nonZeros () << " non-zeros; " << train.size () << " training and "
+            << val.size () << " validation shapes\n";
+
+  std::vector<InputTensors> train_t, val_t;
+  for (const auto& s : train)
+    train_t.push_back (toTensors (s.inputs));
+  for (const auto& s : val)
+    val_t.push_back (toTensors (s.inputs));
+  const InputTensors tmpl_t = toTensors (tmpl.inputs);
+
+  TemplateTensors tt;
+  tt.part_labels = torch::tensor (std::vector<int64_t> (tmpl.parts.labels.begin (), tmpl.parts.labels.end ()), torch::kLong);
+  tt.mirror_part = torch::tensor (std::vector<int64_t> (tmpl.parts.mirror.begin (), tmpl.parts.mirror.end ()), torch::kLong);
+  tt.lateral_part = tt.mirror_part != torch::arange (tmpl.parts.count (), torch::kLong);
+  tt.field = &tmpl.field;
+
+  SGSoftModel model (c.model, c.seed);
+  auto& net = model.impl ().network;
+  {
+    // Input standardisation from the training shapes.
+    std::vector<torch::Tensor> all;
+    for (const auto& t : train_t)
+      all.push_back (t.features);
+    const auto f = torch::cat (all, 0);
+    torch::NoGradGuard no_grad;
+    net->input_mean.copy_ (f.mean (0));
+    net->input_std.copy_ (f.std (0).clamp_min (1e-6));
+  }
+  torch::optim::AdamW optimizer (net->parameters (), torch::optim::AdamWOptions (c.lr).weight_decay (c.weight_decay));
+
+  int step = 0;
+  const fs::path checkpoint = fs::path (c.checkpoint_dir) / "checkpoint.pt";
+  if (!restart && fs::exists (checkpoint))
+  {
+    torch::serialize::InputArchive archive;
+    archive.load_from (checkpoint.string ());
+    torch::serialize::InputArchive net_archive, opt_archive;
+    archive.read ("network", net_archive);
+    archive.read ("optimizer", opt_archive);
+    net->load (net_archive);
+    optimizer.load (opt_archive);
+    c10::IValue s;
+    archive.read ("step", s);
+    step = static_cast<int> (s.toInt ());
+    std::cerr << "resuming from " << checkpoint << " at step " << step << "\n";
+  }
+
+  auto save_checkpoint = [&] () {
+    torch::serialize::OutputArchive archive, net_archive, opt_archive;
+    net->save (net_archive);
+    optimizer.save (opt_archive);
+    archive.write ("network", net_archive);
+    archive.write ("optimizer", opt_archive);
+    archive.write ("step", c10::IValue (static_cast<int64_t> (step)));
+    archive.save_to (checkpoint.string () + ".part");
+    fs::rename (checkpoint.string () + ".part", checkpoint);
+    model.save ((fs::path (c.checkpoint_dir) / "latest.sgsoft").string ());
+  };
+
+  TrainResult result;
+  double window_loss = 0, window_soft = 0, window_part = 0, window_sym = 0;
+  int window = 0;
+  bool first_window = true;
+  const int first_step = step;
+  const auto loop_start = Clock::now ();
+  net->train ();
+  while (step < c.steps)
+  {
+    // Each step draws from its own seeded generator, so a resumed run repeats the same steps.
+    std::mt19937_64 rng (c.seed * 1000003ull + static_cast<std::uint64_t> (step));
+    const std::size_t s = rng () % train.size ();
+    std::vector<int> anchored;
+    for (std::size_t v = 0; v < train[s].anchor.size (); ++v)
+      if (train[s].anchor[v] >= 0)
+        anchored.push_back (static_cast<int> (v));
+    std::shuffle (anchored.begin (), anchored.end (), rng);
+    anchored.resize (std::min<std::size_t> (anchored.size (), static_cast<std::size_t> (c.sample_vertices)));
+    std::vector<int> h;
+    for (int v : anchored)
+      h.push_back (train[s].anchor[static_cast<std::size_t> (v)]);
+
+    for (auto& g : optimizer.param_groups ())
+      static_cast<torch::optim::AdamWOptions&> (g.options ()).lr (learningRate (c, step));
+    optimizer.zero_grad ();
+    const auto out_s = net->forward (train_t[s]);
+    const auto out_t = net->forward (tmpl_t);
+    const auto l = losses (c, out_s, out_t, tt, anchored, h, blendWeight (c, step));
+    l.total.backward ();
+    optimizer.step ();
+    ++step;
+
+    window_loss += l.total.item<double> ();
+    window_soft += l.soft.item<double> ();
+    window_part += l.part.item<double> ();
+    window_sym += l.sym.item<double> ();
+    ++window;
+    if (step % c.log_every == 0 || step == c.steps)
+    {
+      const double per_step = std::chrono::duration<double> (Clock::now () - loop_start).count () / (step - first_step);
+      if (first_window)
+      {
+        result.first_loss = window_loss / window;
+        first_window = false;
+      }
+      result.last_loss = window_loss / window;
+      std::cerr << "\rstep " << step << "/" << c.steps << std::fixed << std::setprecision (3) << "  loss "
+                << window_loss / window << "  soft " << window_soft / window << "  part " << window_part / window
+                << "  sym " << window_sym / window << "  lr " << std::scientific << std::setprecision (2)
+                << learningRate (c, step) << std::fixed << "  " << std::setprecision (2) << per_step << " s/step  ETA "
+                << formatDuration (per_step * (c.steps - step)) << std::defaultfloat << "   " << std::flush;
+      window_loss = window_soft = window_part = window_sym = 0;
+      window = 0;
+    }
+    if (step % c.checkpoint_every == 0 || step == c.steps)
+      save_checkpoint ();
+    if (!val.empty () && (step % c.validate_every == 0 || step == c.steps))
+    {
+      result.validation_error = validate (net, val_t, val, tmpl_t, tmpl);
+      std::cerr << "\n  validation (" << val.size () << " held-back training shapes onto " << tmpl.name
+                << "): mean geodesic error x100 = " << std::fixed << std::setprecision (2)
+                << 100.0 * result.validation_error << std::defaultfloat << "\n";
+    }
+  }
+  std::cerr << "\n";
+  result.steps = step;
+  result.seconds = std::chrono::duration<double> (Clock::now () - start).count ();
+  nlohmann::json meta{{"template", tmpl.name},
+                      {"dataset", c.data.dataset},
+                      {"training_shapes", c.data.shapes.size ()},
+                      {"validation_shapes", c.validation_shapes},
+                      {"steps", step},
+                      {"seed", c.seed},
+                      {"validation_error_x100", result.validation_error >= 0 ? 100.0 * result.validation_error : -1.0},
+                      {"seconds_this_run", result.seconds}};
+  model.metadata = meta.dump ();
+  model.save (c.output);
+  result.model_path = c.output;
+  return result;
+}
+
+} // namespace sgsoft
+} // namespace pcl

@@ -1,0 +1,100 @@
+#include <pcl_sgsoft/eval/benchmark_dataset.h>
+#include <pcl_sgsoft/eval/distance_cache.h>
+#include <pcl_sgsoft/mesh/surface_io.h>
+#include <pcl_sgsoft/mesh/surface_properties.h>
+#include <pcl_sgsoft/train/training_data.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace pcl {
+namespace sgsoft {
+namespace {
+
+/** Inputs of a mesh file, from the cache when its bytes and the options are unchanged. */
+ShapeInputs
+cachedInputs (const std::string& mesh_path, const Surface& surface, const ShapeInputOptions& o,
+              const std::string& cache_dir)
+{
+  if (cache_dir.empty ())
+    return computeShapeInputs (surface, o);
+  std::uint64_t key = hashFile (mesh_path);
+  for (char c : std::string ("inputs-v1") + std::to_string (o.centres) + "," + std::to_string (o.group_size) + "," +
+                    std::to_string (o.ungroup_k) + "," + std::to_string (o.spectral.eigenpairs) + "," +
+                    std::to_string (inputChannels (o)))
+    key = (key ^ static_cast<unsigned char> (c)) * 1099511628211ull;
+  std::ostringstream name;
+  name << fs::path (mesh_path).stem ().string () << '-' << std::hex << key << ".sgi";
+  const fs::path file = fs::path (cache_dir) / "inputs" / name.str ();
+  if (fs::exists (file))
+    return loadShapeInputs (file.string ());
+  fs::create_directories (file.parent_path ());
+  ShapeInputs in = computeShapeInputs (surface, o);
+  saveShapeInputs (file.string () + ".part", in);
+  fs::rename (file.string () + ".part", file);
+  return in;
+}
+
+const BenchmarkShape&
+findShape (const BenchmarkDataset& ds, const std::string& name)
+{
+  for (const auto& s : ds.shapes)
+    if (s.name == name)
+      return s;
+  throw std::runtime_error (ds.root + ": no shape named " + name);
+}
+
+} // namespace
+
+void
+loadRegisteredSet (const RegisteredSetOptions& o, const ShapeInputOptions& input_options, TrainingTemplate& tmpl,
+                   std::vector<AnchoredShape>& shapes)
+{
+  const auto ds = BenchmarkDataset::open (o.dataset);
+  const auto& t = findShape (ds, o.template_shape);
+  if (t.sym_gt_path.empty ())
+    throw std::runtime_error (t.mesh_path + ": the template needs a .sym.vts file for its symmetry map");
+  const auto start = std::chrono::steady_clock::now ();
+  tmpl.name = t.name;
+  tmpl.surface = loadSurface (t.mesh_path);
+  std::cerr << "template " << t.name << ": geodesics, symmetry, parts, field ...\n";
+  tmpl.geodesics = GeodesicDistanceCache (o.cache_dir).allPairs (t.mesh_path, tmpl.surface);
+  tmpl.sqrt_area = std::sqrt (totalArea (tmpl.surface));
+  const auto gt = readVts (t.gt_path), sym_gt = readVts (t.sym_gt_path);
+  tmpl.symmetry = symmetryFromGroundTruth (*tmpl.geodesics, gt, sym_gt);
+  tmpl.parts = symmetricGeodesicParts (*tmpl.geodesics, tmpl.symmetry, o.parts, o.midline_radius * tmpl.sqrt_area);
+  tmpl.field = buildCorrespondenceField (tmpl.surface, *tmpl.geodesics, tmpl.parts.labels, o.field);
+  tmpl.inputs = cachedInputs (t.mesh_path, tmpl.surface, input_options, o.cache_dir);
+
+  shapes.clear ();
+  for (std::size_t i = 0; i < o.shapes.size (); ++i)
+  {
+    const auto& info = findShape (ds, o.shapes[i]);
+    if (!info.training && ds.name.find ("FAUST") != std::string::npos)
+      throw std::runtime_error (info.name + " is a test shape: training never uses test shapes");
+    AnchoredShape s;
+    s.name = info.name;
+    const Surface surface = loadSurface (info.mesh_path);
+    s.inputs = cachedInputs (info.mesh_path, surface, input_options, o.cache_dir);
+    // Line k of both .vts files names corresponding vertices.
+    const auto shape_gt = readVts (info.gt_path);
+    s.anchor.assign (static_cast<std::size_t> (surface.numVertices ()), -1);
+    for (std::size_t k = 0; k < shape_gt.size () && k < gt.size (); ++k)
+      if (shape_gt[k] >= 0 && shape_gt[k] < surface.numVertices ())
+        s.anchor[static_cast<std::size_t> (shape_gt[k])] = gt[k];
+    shapes.push_back (std::move (s));
+    const double elapsed = std::chrono::duration<double> (std::chrono::steady_clock::now () - start).count ();
+    std::cerr << "\r  shape inputs " << i + 1 << "/" << o.shapes.size () << "  (" << std::fixed << std::setprecision (0)
+              << elapsed << " s)" << std::defaultfloat << std::flush;
+  }
+  std::cerr << "\n";
+}
+
+} // namespace sgsoft
+} // namespace pcl
