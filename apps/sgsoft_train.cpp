@@ -1,4 +1,6 @@
-// sgsoft_train CONFIG.json [--restart] [--steps N]: trains an SGSoft model (see configs/).
+// sgsoft_train CONFIG.json [--restart] [--steps N] [--stop-after N] [--cache DIR] [--data DIR] [--out DIR]:
+// trains an SGSoft model (see configs/). --data replaces data.dataset; --out puts the
+// model (OUT/model.sgsoft) and checkpoints (OUT/checkpoints) under one folder.
 // A killed run resumes from its checkpoint directory when started again with the same command.
 #include <pcl_sgsoft/train/trainer.h>
 
@@ -12,7 +14,7 @@ main (int argc, char** argv)
   pcl::console::setVerbosityLevel (pcl::console::L_ERROR);
   if (argc < 2 || std::string (argv[1]) == "--help" || std::string (argv[1]) == "-h")
   {
-    std::cerr << "usage: sgsoft_train CONFIG.json [--restart] [--steps N] [--cache DIR]\n";
+    std::cerr << "usage: sgsoft_train CONFIG.json [--restart] [--steps N] [--stop-after N] [--cache DIR] [--data DIR] [--out DIR]\n";
     return argc < 2 ? 2 : 0;
   }
   try
@@ -26,8 +28,19 @@ main (int argc, char** argv)
         restart = true;
       else if (a == "--steps" && i + 1 < argc)
         config.steps = std::stoi (argv[++i]);
+      else if (a == "--stop-after" && i + 1 < argc)
+        config.stop_after = std::stoi (argv[++i]);
       else if (a == "--cache" && i + 1 < argc)
         config.data.cache_dir = argv[++i];
+      else if (a == "--data" && i + 1 < argc)
+        config.data.dataset = argv[++i];
+      else if (a == "--out" && i + 1 < argc)
+      {
+        // Both the model and the checkpoints go under this folder.
+        const std::string out = argv[++i];
+        config.output = out + "/model.sgsoft";
+        config.checkpoint_dir = out + "/checkpoints";
+      }
       else
         throw std::invalid_argument ("unknown argument " + a);
     }

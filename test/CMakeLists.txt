@@ -13,6 +13,9 @@ set(SGSOFT_TESTS
   test_matching_metric
   test_evaluation
   test_descriptors
+  test_field
+  test_model
+  test_training
 )
 foreach(name ${SGSOFT_TESTS})
   add_executable(${name} ${name}.cpp)
@@ -33,6 +36,14 @@ add_test(NAME harness_maps_match_independent_metric
     -DEVAL=$<TARGET_FILE:sgsoft_eval> -DCHECK=$<TARGET_FILE:independent_metric>
     -DMAKE=$<TARGET_FILE:make_tiny_benchmark> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/harness_check
     -P ${CMAKE_CURRENT_SOURCE_DIR}/harness_check.cmake)
+
+# The smoke configuration from the command line, on a generated dataset.
+add_test(NAME smoke_training_config_runs
+  COMMAND ${CMAKE_COMMAND}
+    -DTRAIN=$<TARGET_FILE:sgsoft_train> -DMAKE=$<TARGET_FILE:make_tiny_benchmark>
+    -DCONFIG=${CMAKE_SOURCE_DIR}/configs/smoke.json -DWORK=${CMAKE_CURRENT_BINARY_DIR}/smoke_cli
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke_training.cmake)
+set_tests_properties(smoke_training_config_runs PROPERTIES TIMEOUT 600)
 
 add_test(NAME eval_rejects_unknown_method COMMAND sgsoft_eval --method nope --dataset .)
 set_tests_properties(eval_rejects_unknown_method PROPERTIES WILL_FAIL TRUE)

@@ -241,7 +241,8 @@ trainModel (const TrainConfig& c, bool restart)
   const int first_step = step;
   const auto loop_start = Clock::now ();
   net->train ();
-  while (step < c.steps)
+  const int last_step = c.stop_after > 0 ? std::min (c.steps, step + c.stop_after) : c.steps;
+  while (step < last_step)
   {
     // Each step draws from its own seeded generator, so a resumed run repeats the same steps.
     std::mt19937_64 rng (c.seed * 1000003ull + static_cast<std::uint64_t> (step));
@@ -271,7 +272,7 @@ trainModel (const TrainConfig& c, bool restart)
     window_part += l.part.item<double> ();
     window_sym += l.sym.item<double> ();
     ++window;
-    if (step % c.log_every == 0 || step == c.steps)
+    if (step % c.log_every == 0 || step == last_step)
     {
       const double per_step = std::chrono::duration<double> (Clock::now () - loop_start).count () / (step - first_step);
       if (first_window)
@@ -288,9 +289,9 @@ trainModel (const TrainConfig& c, bool restart)
       window_loss = window_soft = window_part = window_sym = 0;
       window = 0;
     }
-    if (step % c.checkpoint_every == 0 || step == c.steps)
+    if (step % c.checkpoint_every == 0 || step == last_step)
       save_checkpoint ();
-    if (!val.empty () && (step % c.validate_every == 0 || step == c.steps))
+    if (!val.empty () && (step % c.validate_every == 0 || step == last_step))
     {
       result.validation_error = validate (net, val_t, val, tmpl_t, tmpl);
       std::cerr << "\n  validation (" << val.size () << " held-back training shapes onto " << tmpl.name

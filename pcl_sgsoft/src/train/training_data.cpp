@@ -50,6 +50,14 @@ findShape (const BenchmarkDataset& ds, const std::string& name)
   throw std::runtime_error (ds.root + ": no shape named " + name);
 }
 
+/** Test shapes of the benchmarks: FAUST subjects 8-9 (tr_reg_080..099, in any remeshing) and all of TOSCA. */
+bool
+isEvaluationOnly (const BenchmarkDataset& ds, const BenchmarkShape& shape)
+{
+  const bool faust_test = shape.name.rfind ("tr_reg_", 0) == 0 && !shape.training;
+  return faust_test || ds.name.rfind ("TOSCA", 0) == 0;
+}
+
 } // namespace
 
 void
@@ -58,6 +66,11 @@ loadRegisteredSet (const RegisteredSetOptions& o, const ShapeInputOptions& input
 {
   const auto ds = BenchmarkDataset::open (o.dataset);
   const auto& t = findShape (ds, o.template_shape);
+  for (const auto& name : o.shapes)
+    if (isEvaluationOnly (ds, findShape (ds, name)))
+      throw std::runtime_error (name + " is a test shape: training never uses test shapes");
+  if (isEvaluationOnly (ds, t))
+    throw std::runtime_error (t.name + " is a test shape and cannot be the template");
   if (t.sym_gt_path.empty ())
     throw std::runtime_error (t.mesh_path + ": the template needs a .sym.vts file for its symmetry map");
   const auto start = std::chrono::steady_clock::now ();
@@ -76,8 +89,6 @@ loadRegisteredSet (const RegisteredSetOptions& o, const ShapeInputOptions& input
   for (std::size_t i = 0; i < o.shapes.size (); ++i)
   {
     const auto& info = findShape (ds, o.shapes[i]);
-    if (!info.training && ds.name.find ("FAUST") != std::string::npos)
-      throw std::runtime_error (info.name + " is a test shape: training never uses test shapes");
     AnchoredShape s;
     s.name = info.name;
     const Surface surface = loadSurface (info.mesh_path);

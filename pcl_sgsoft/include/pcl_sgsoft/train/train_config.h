@@ -31,6 +31,7 @@ struct TrainConfig
   std::vector<std::string> validation_shapes; ///< held-back training shapes, scored against the template
   ModelConfig model;
   int steps = 20000;
+  int stop_after = -1;         ///< stop this invocation after so many steps (time-boxing); resume later
   double lr = 2e-3, weight_decay = 1e-4, final_lr_fraction = 0.05;
   int warmup_steps = 500;      ///< linear learning-rate warm-up
   int part_only_steps = 1000;  ///< curriculum phase 1: part loss only

@@ -1,0 +1,15 @@
+# Runs configs/smoke.json through sgsoft_train on a generated dataset and checks it wrote a model.
+file(REMOVE_RECURSE ${WORK})
+execute_process(COMMAND ${MAKE} ${WORK}/data 5 400 RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "make_tiny_benchmark failed")
+endif()
+execute_process(COMMAND ${TRAIN} ${CONFIG} --data ${WORK}/data --out ${WORK}/out --cache ${WORK}/cache
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+message("${out}")
+if(rc)
+  message(FATAL_ERROR "sgsoft_train failed")
+endif()
+if(NOT EXISTS ${WORK}/out/model.sgsoft OR NOT EXISTS ${WORK}/out/checkpoints/checkpoint.pt)
+  message(FATAL_ERROR "sgsoft_train wrote no model or checkpoint")
+endif()

@@ -1,0 +1,122 @@
+// The network through its public API: invariance, handedness, model files and their errors.
+#include "support/test_shapes.h"
+
+#include <pcl_sgsoft/model/sgsoft_model.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+using namespace pcl::sgsoft;
+
+namespace {
+
+ModelConfig
+smallConfig ()
+{
+  ModelConfig c;
+  c.inputs.centres = 32;
+  c.inputs.group_size = 16;
+  c.inputs.spectral.eigenpairs = 24;
+  c.vertex_width = 32;
+  c.token_width = 32;
+  c.layers = 2;
+  c.heads = 2;
+  c.ffn_width = 64;
+  c.descriptor_dim = 16;
+  c.parts = 4;
+  c.distance_quantiles = 8;
+  return c;
+}
+
+std::string
+errorOf (const std::string& path)
+{
+  try
+  {
+    SGSoftModel::load (path);
+  }
+  catch (const ModelError& e)
+  {
+    return e.what ();
+  }
+  return "";
+}
+
+} // namespace
+
+TEST (SGSoftModel, DescriptorsAreUnitAndInvariantToRigidMotionAndScale)
+{
+  const SGSoftModel model (smallConfig (), 3);
+  const Surface s = sgsoft_test::makeBumpyShape (1500);
+  const DescriptorMatrix a = model.describe (s);
+  ASSERT_EQ (a.rows (), s.numVertices ());
+  ASSERT_EQ (a.cols (), 16);
+  EXPECT_NEAR (a.rowwise ().norm ().minCoeff (), 1.0f, 1e-4f);
+  const DescriptorMatrix moved = model.describe (sgsoft_test::rigidlyMoved (s, 3.0));
+  const double rigid = (a - moved).rowwise ().norm ().mean ();
+  EXPECT_LT (rigid, 0.01) << "rotation, translation and scale leave the descriptors (nearly) unchanged";
+  const DescriptorMatrix mirror = model.describe (sgsoft_test::mirrored (s));
+  const double mirrored = (a - mirror).rowwise ().norm ().mean ();
+  EXPECT_GT (mirrored, 10 * rigid + 0.01) << "a mirror image is a different input";
+}
+
+TEST (SGSoftModel, SavedModelReloadsBitIdentically)
+{
+  const std::string dir = sgsoft_test::freshDirectory ("model_io");
+  SGSoftModel model (smallConfig (), 5);
+  model.metadata = R"({"note": "test"})";
+  model.save (dir + "/m.sgsoft");
+  const auto back = SGSoftModel::load (dir + "/m.sgsoft");
+  EXPECT_EQ (back->metadata, model.metadata);
+  EXPECT_EQ (back->config ().descriptor_dim, 16);
+  EXPECT_EQ (back->parameterCount (), model.parameterCount ());
+  const Surface s = sgsoft_test::makeBumpyShape (800);
+  const auto inputs = computeShapeInputs (s, model.config ().inputs);
+  EXPECT_EQ (model.describe (inputs), back->describe (inputs));
+}
+
+TEST (SGSoftModel, BadModelFilesGiveClearErrors)
+{
+  const std::string dir = sgsoft_test::freshDirectory ("model_bad");
+  EXPECT_NE (errorOf (dir + "/missing.sgsoft").find ("model file not found"), std::string::npos);
+  SGSoftModel (smallConfig (), 1).save (dir + "/m.sgsoft");
+  const auto size = std::filesystem::file_size (dir + "/m.sgsoft");
+  std::filesystem::copy_file (dir + "/m.sgsoft", dir + "/cut.sgsoft");
+  std::filesystem::resize_file (dir + "/cut.sgsoft", size / 2);
+  const std::string cut = errorOf (dir + "/cut.sgsoft");
+  EXPECT_NE (cut.find ("truncated or corrupt"), std::string::npos) << cut;
+  EXPECT_NE (cut.find ("cut.sgsoft"), std::string::npos) << "the message names the file";
+  sgsoft_test::writeText (dir + "/text.sgsoft", "not a model");
+  EXPECT_NE (errorOf (dir + "/text.sgsoft").find ("truncated or corrupt"), std::string::npos);
+}
+
+TEST (SGSoftModel, WrongInputSizeIsRefused)
+{
+  const SGSoftModel model (smallConfig (), 1);
+  ModelConfig other = smallConfig ();
+  other.inputs.spectral.hks_scales = 4;
+  const auto inputs = computeShapeInputs (sgsoft_test::makeBumpyShape (600), other.inputs);
+  try
+  {
+    model.describe (inputs);
+    FAIL ();
+  }
+  catch (const ModelError& e)
+  {
+    EXPECT_NE (std::string (e.what ()).find ("channels"), std::string::npos) << e.what ();
+  }
+}
+
+TEST (ModelConfig, JsonRoundTripAndValidation)
+{
+  ModelConfig c = smallConfig ();
+  c.use_grouping = false;
+  const ModelConfig back = modelConfigFromJson (modelConfigToJson (c));
+  EXPECT_EQ (back.token_width, 32);
+  EXPECT_FALSE (back.use_grouping);
+  EXPECT_EQ (back.inputs.local.radii, c.inputs.local.radii);
+  EXPECT_THROW (modelConfigFromJson ("{\"token_width\": 30, \"heads\": 4}"), std::runtime_error);
+  EXPECT_THROW (modelConfigFromJson ("{"), std::runtime_error);
+}
