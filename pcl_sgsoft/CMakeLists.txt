@@ -20,6 +20,7 @@ add_library(pcl_sgsoft SHARED
   src/model/model_config.cpp
   src/model/sgsoft_network.cpp
   src/model/sgsoft_model.cpp
+  src/model/threading.cpp
   src/field/correspondence_field.cpp
   src/train/training_data.cpp
   src/train/train_config.cpp
@@ -43,6 +44,7 @@ target_include_directories(pcl_sgsoft PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(pcl_sgsoft SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 target_link_libraries(pcl_sgsoft
+  PRIVATE ${CMAKE_DL_LIBS}
   PUBLIC Eigen3::Eigen ${PCL_LIBRARIES}
   PRIVATE ${TORCH_LIBRARIES} CGAL::CGAL CGAL::Eigen3_support
           VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::RenderingFreeType nlohmann_json::nlohmann_json Threads::Threads)

@@ -156,25 +156,35 @@ evenlySpacedPairs (const std::vector<ShapePair>& pairs, int count)
   return out;
 }
 
-std::vector<int>
-readVts (const std::string& path)
+std::vector<long>
+readIntegerFile (const std::string& path, const std::string& what)
 {
   std::ifstream in (path);
   if (!in)
-    throw std::runtime_error (path + ": cannot open ground-truth file");
-  std::vector<int> idx;
+    throw std::runtime_error (path + ": cannot open " + what);
+  std::vector<long> values;
   long v;
   while (in >> v)
+    values.push_back (v);
+  if (!in.eof ())
+    throw std::runtime_error (path + ": line " + std::to_string (values.size () + 1) + " is not an integer");
+  return values;
+}
+
+std::vector<int>
+readVts (const std::string& path)
+{
+  const auto values = readIntegerFile (path, "ground-truth file");
+  if (values.empty ())
+    throw std::runtime_error (path + ": empty ground-truth file");
+  std::vector<int> idx;
+  for (long v : values)
   {
     if (v < 1)
       throw std::runtime_error (path + ": line " + std::to_string (idx.size () + 1) + " holds " + std::to_string (v) +
                                 ", but .vts indices are 1-based");
     idx.push_back (static_cast<int> (v - 1));
   }
-  if (!in.eof ())
-    throw std::runtime_error (path + ": line " + std::to_string (idx.size () + 1) + " is not an integer");
-  if (idx.empty ())
-    throw std::runtime_error (path + ": empty ground-truth file");
   return idx;
 }
 

@@ -61,16 +61,8 @@ writeMap (const std::string& path, const std::vector<int>& map)
 std::vector<int>
 readMap (const std::string& path)
 {
-  std::ifstream in (path);
-  if (!in)
-    throw std::runtime_error (path + ": cannot open map file");
-  std::vector<int> map;
-  long v;
-  while (in >> v)
-    map.push_back (static_cast<int> (v));
-  if (!in.eof ())
-    throw std::runtime_error (path + ": line " + std::to_string (map.size () + 1) + " is not an integer");
-  return map;
+  const auto values = readIntegerFile (path, "map file");
+  return std::vector<int> (values.begin (), values.end ());
 }
 
 DatasetResult

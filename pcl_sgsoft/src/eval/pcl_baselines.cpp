@@ -33,6 +33,29 @@ normalsOf (const Surface& surface, const pcl::PointCloud<pcl::PointXYZ>::Ptr& cl
   return normals;
 }
 
+/** Runs a PCL feature estimator with mesh (or estimated) normals at \a radius x sqrt(area).
+ * Non-finite values (SHOT leaves NaN where a support has too few points) become zero,
+ * so such rows match poorly, as they should. */
+template <typename Estimator, typename Signature, int Size, typename Values> DescriptorMatrix
+estimateFeatures (const Surface& surface, double radius, int threads, Values Signature::*values)
+{
+  auto cloud = toPointCloud (surface);
+  Estimator estimator (static_cast<unsigned> (threads));
+  estimator.setInputCloud (cloud);
+  estimator.setInputNormals (normalsOf (surface, cloud, threads));
+  estimator.setRadiusSearch (radius * surfaceScale (surface));
+  pcl::PointCloud<Signature> out;
+  estimator.compute (out);
+  DescriptorMatrix d (static_cast<Eigen::Index> (out.size ()), Size);
+  for (std::size_t i = 0; i < out.size (); ++i)
+    for (int k = 0; k < Size; ++k)
+    {
+      const float v = (out[i].*values)[k];
+      d (static_cast<Eigen::Index> (i), k) = std::isfinite (v) ? v : 0.0f;
+    }
+  return d;
+}
+
 } // namespace
 
 FpfhMethod::FpfhMethod (const MethodOptions& options)
@@ -42,22 +65,9 @@ FpfhMethod::FpfhMethod (const MethodOptions& options)
 DescriptorMatrix
 FpfhMethod::compute (const Surface& surface) const
 {
-  auto cloud = toPointCloud (surface);
-  auto normals = normalsOf (surface, cloud, threads_);
-  pcl::FPFHEstimationOMP<pcl::PointXYZ, pcl::Normal, pcl::FPFHSignature33> fpfh (static_cast<unsigned> (threads_));
-  fpfh.setInputCloud (cloud);
-  fpfh.setInputNormals (normals);
-  fpfh.setRadiusSearch (radius_ * surfaceScale (surface));
-  pcl::PointCloud<pcl::FPFHSignature33> out;
-  fpfh.compute (out);
-  DescriptorMatrix d (static_cast<Eigen::Index> (out.size ()), 33);
-  for (std::size_t i = 0; i < out.size (); ++i)
-    for (int k = 0; k < 33; ++k)
-    {
-      const float v = out[i].histogram[k];
-      d (static_cast<Eigen::Index> (i), k) = std::isfinite (v) ? v : 0.0f;
-    }
-  return d;
+  using Estimator = pcl::FPFHEstimationOMP<pcl::PointXYZ, pcl::Normal, pcl::FPFHSignature33>;
+  return estimateFeatures<Estimator, pcl::FPFHSignature33, 33> (surface, radius_, threads_,
+                                                                &pcl::FPFHSignature33::histogram);
 }
 
 ShotMethod::ShotMethod (const MethodOptions& options)
@@ -67,23 +77,8 @@ ShotMethod::ShotMethod (const MethodOptions& options)
 DescriptorMatrix
 ShotMethod::compute (const Surface& surface) const
 {
-  auto cloud = toPointCloud (surface);
-  auto normals = normalsOf (surface, cloud, threads_);
-  pcl::SHOTEstimationOMP<pcl::PointXYZ, pcl::Normal, pcl::SHOT352> shot (static_cast<unsigned> (threads_));
-  shot.setInputCloud (cloud);
-  shot.setInputNormals (normals);
-  shot.setRadiusSearch (radius_ * surfaceScale (surface));
-  pcl::PointCloud<pcl::SHOT352> out;
-  shot.compute (out);
-  DescriptorMatrix d (static_cast<Eigen::Index> (out.size ()), 352);
-  // SHOT leaves NaN where a support has too few points: those rows become zero (they then match poorly, as they should).
-  for (std::size_t i = 0; i < out.size (); ++i)
-    for (int k = 0; k < 352; ++k)
-    {
-      const float v = out[i].descriptor[k];
-      d (static_cast<Eigen::Index> (i), k) = std::isfinite (v) ? v : 0.0f;
-    }
-  return d;
+  using Estimator = pcl::SHOTEstimationOMP<pcl::PointXYZ, pcl::Normal, pcl::SHOT352>;
+  return estimateFeatures<Estimator, pcl::SHOT352, 352> (surface, radius_, threads_, &pcl::SHOT352::descriptor);
 }
 
 } // namespace sgsoft

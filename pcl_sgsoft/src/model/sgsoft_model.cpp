@@ -1,4 +1,5 @@
 #include "sgsoft_model_impl.h"
+#include "threading.h"
 
 #include <filesystem>
 #include <fstream>
@@ -22,6 +23,11 @@ readString (torch::serialize::InputArchive& archive, const std::string& key)
 SGSoftModel::SGSoftModel (const ModelConfig& config, std::uint64_t seed)
 {
   torch::manual_seed (seed);
+  static const bool threads_set = [] {
+    configureThreads (2);
+    return true;
+  }();
+  (void) threads_set;
   impl_.reset (new Impl (config));
 }
 

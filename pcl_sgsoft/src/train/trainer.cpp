@@ -1,9 +1,12 @@
 #include "../model/sgsoft_model_impl.h"
+#include "../model/threading.h"
 
 #include <pcl_sgsoft/registration/descriptor_matching.h>
 #include <pcl_sgsoft/train/trainer.h>
 
 #include <nlohmann/json.hpp>
+
+#include <malloc.h>
 
 #include <chrono>
 #include <cmath>
@@ -55,16 +58,27 @@ blendWeight (const TrainConfig& c, int step)
   return 0.5 * (1.0 - std::cos (M_PI * p));
 }
 
-/** Dense S x N_T target rows of the field for anchors \a h. */
-torch::Tensor
-fieldRows (const CorrespondenceField& field, const std::vector<int>& h, long n_template)
+/** The field's rows for anchors \a h as padded (column, weight) pairs: S x K_max each. */
+std::pair<torch::Tensor, torch::Tensor>
+fieldSupport (const CorrespondenceField& field, const std::vector<int>& h)
 {
-  auto target = torch::zeros ({static_cast<long> (h.size ()), n_template});
-  auto acc = target.accessor<float, 2> ();
+  long k_max = 1;
+  for (int a : h)
+    k_max = std::max<long> (k_max, field.weights.outerIndexPtr ()[a + 1] - field.weights.outerIndexPtr ()[a]);
+  auto cols = torch::zeros ({static_cast<long> (h.size ()), k_max}, torch::kLong);
+  auto weights = torch::zeros ({static_cast<long> (h.size ()), k_max});
+  auto c = cols.accessor<int64_t, 2> ();
+  auto w = weights.accessor<float, 2> ();
   for (std::size_t r = 0; r < h.size (); ++r)
-    for (Eigen::SparseMatrix<float, Eigen::RowMajor>::InnerIterator it (field.weights, h[r]); it; ++it)
-      acc[static_cast<long> (r)][it.col ()] = it.value ();
-  return target;
+  {
+    long k = 0;
+    for (Eigen::SparseMatrix<float, Eigen::RowMajor>::InnerIterator it (field.weights, h[r]); it; ++it, ++k)
+    {
+      c[static_cast<long> (r)][k] = it.col ();
+      w[static_cast<long> (r)][k] = it.value ();
+    }
+  }
+  return {cols, weights};
 }
 
 LossTerms
@@ -74,41 +88,47 @@ losses (const TrainConfig& c, const NetworkOutput& shape, const NetworkOutput& t
   const auto idx = torch::tensor (std::vector<int64_t> (sample.begin (), sample.end ()), torch::kLong);
   const auto h = torch::tensor (std::vector<int64_t> (anchors.begin (), anchors.end ()), torch::kLong);
   const auto z = shape.descriptors.index_select (0, idx);
-  const auto a = torch::matmul (z, tmpl.descriptors.t ()); // S x N_T cosine similarities
-  const long n_t = tmpl.descriptors.size (0);
+  const auto a = torch::matmul (z, tmpl.descriptors.t ()) / c.temperature; // S x N_T, cosine / tau
 
   LossTerms l;
   const auto ce = torch::nn::functional::CrossEntropyFuncOptions ().label_smoothing (c.label_smoothing);
-  const auto labels = t.part_labels.index_select (0, h);
-  l.part = 0.5 * (torch::nn::functional::cross_entropy (shape.part_logits.index_select (0, idx), labels, ce) +
+  const auto anchor_part = t.part_labels.index_select (0, h);
+  l.part = 0.5 * (torch::nn::functional::cross_entropy (shape.part_logits.index_select (0, idx), anchor_part, ce) +
                   torch::nn::functional::cross_entropy (tmpl.part_logits, t.part_labels, ce));
 
-  const auto logp = torch::log_softmax (a / c.temperature, 1);
+  // log p(i, v) = a(i, v) - logsumexp_u a(i, u); S~ rows are sparse, so only their support is gathered.
+  const auto lse = torch::logsumexp (a, 1, true);
   if (c.loss == CorrespondenceLoss::Hard)
-    l.soft = -logp.gather (1, h.unsqueeze (1)).mean ();
+    l.soft = -(a.gather (1, h.unsqueeze (1)) - lse).mean ();
   else
   {
-    const auto target = fieldRows (*t.field, anchors, n_t);
+    const auto [cols, weights] = fieldSupport (*t.field, anchors);
+    const auto logp = a.gather (1, cols) - lse;
     if (c.loss == CorrespondenceLoss::Soft)
-      l.soft = -(target * logp).sum (1).mean ();
+      l.soft = -(weights * logp).sum (1).mean ();
     else
-      l.soft = (torch::softmax (a / c.temperature, 1) - target).pow (2).sum (1).mean ();
+    {
+      // Squared error between softmax rows and S~: sum_v p^2 - 2 sum_v p S~ + sum_v S~^2.
+      const auto p = torch::softmax (a, 1);
+      l.soft = (p.pow (2).sum (1) - 2.0 * (weights * logp.exp ()).sum (1) + weights.pow (2).sum (1)).mean ();
+    }
   }
 
-  // Symmetry: similarity to the mirror part of the anchor's part is penalised (lateral parts only).
+  // Symmetry: the mean cosine similarity to the mirror part of the anchor's part is penalised
+  // (lateral parts only). By linearity it is the similarity to that part's mean template descriptor.
+  l.sym = torch::zeros ({});
   if (c.symmetry_loss)
   {
-    const auto anchor_part = t.part_labels.index_select (0, h);
-    const auto mirror = t.mirror_part.index_select (0, anchor_part);
     const auto lateral = t.lateral_part.index_select (0, anchor_part);
-    const auto mask = (t.part_labels.unsqueeze (0) == mirror.unsqueeze (1)).logical_and (lateral.unsqueeze (1)).to (torch::kFloat);
-    const auto count = mask.sum (1);
-    const auto rows = count > 0;
-    l.sym = rows.any ().item<bool> () ? ((mask * a).sum (1) / count.clamp_min (1.0)).masked_select (rows).mean ()
-                                      : torch::zeros ({});
+    if (lateral.any ().item<bool> ())
+    {
+      const auto onehot = torch::one_hot (t.part_labels, t.mirror_part.size (0)).to (torch::kFloat); // N_T x P
+      const auto part_mean = torch::matmul (onehot.t (), tmpl.descriptors) / onehot.sum (0).clamp_min (1.0).unsqueeze (1);
+      const auto mirror = t.mirror_part.index_select (0, anchor_part);
+      const auto sim = (z * part_mean.index_select (0, mirror)).sum (1);
+      l.sym = sim.masked_select (lateral).mean ();
+    }
   }
-  else
-    l.sym = torch::zeros ({});
   l.total = c.weight_part * l.part + blend * (c.weight_soft * l.soft + c.weight_sym * l.sym);
   return l;
 }
@@ -159,7 +179,11 @@ TrainResult
 trainModel (const TrainConfig& c, bool restart)
 {
   const auto start = Clock::now ();
-  torch::set_num_threads (c.threads);
+  configureThreads (c.threads);
+  // Keep freed tensor memory in the process: otherwise every large temporary is a fresh mmap
+  // whose page faults cost more than the arithmetic (measured: a third of each step).
+  mallopt (M_MMAP_THRESHOLD, 1 << 30);
+  mallopt (M_TRIM_THRESHOLD, 1 << 30);
   fs::create_directories (c.checkpoint_dir);
   if (fs::path (c.output).has_parent_path ())
     fs::create_directories (fs::path (c.output).parent_path ());

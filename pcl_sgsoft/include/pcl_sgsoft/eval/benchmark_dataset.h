@@ -60,6 +60,11 @@ struct BenchmarkDataset
 std::vector<ShapePair>
 evenlySpacedPairs (const std::vector<ShapePair>& pairs, int count);
 
+/** \brief Reads whitespace-separated integers (one per line in .vts and .map files).
+ * \throws std::runtime_error naming the file and the first line that is not an integer. */
+std::vector<long>
+readIntegerFile (const std::string& path, const std::string& what);
+
 /** \brief Reads a .vts file (1-based vertex indices, one per line) as 0-based indices. */
 std::vector<int>
 readVts (const std::string& path);
