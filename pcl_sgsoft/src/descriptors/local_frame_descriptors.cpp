@@ -6,6 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <cmath>
 
 namespace pcl {
@@ -63,26 +64,32 @@ localFrameDescriptors (const Surface& surface, const LocalFrameOptions& options)
   const double scale = surfaceScale (surface);
 
   DescriptorMatrix out (n, localFrameDescriptorSize (options));
+  out.setZero ();
+  // One search at the largest radius per vertex; smaller radii take prefixes of its sorted result.
+  double largest = 0;
+  for (double r : options.radii)
+    largest = std::max (largest, r * scale);
   pcl::Indices idx;
   std::vector<float> sq;
-  for (std::size_t r = 0; r < options.radii.size (); ++r)
+  std::vector<Eigen::Vector3d> d;
+  for (int i = 0; i < n; ++i)
   {
-    const double radius = options.radii[r] * scale;
-    for (int i = 0; i < n; ++i)
+    tree.radiusSearch ((*cloud)[static_cast<std::size_t> (i)], largest, idx, sq); // sorted by distance
+    const Eigen::Vector3d p = surface.vertices.row (i).transpose ();
+    const Eigen::Vector3d nz = normals.row (i).transpose ();
+    if (nz.squaredNorm () == 0)
+      continue;
+    for (std::size_t r = 0; r < options.radii.size (); ++r)
     {
-      tree.radiusSearch ((*cloud)[static_cast<std::size_t> (i)], radius, idx, sq);
-      const Eigen::Vector3d p = surface.vertices.row (i).transpose ();
-      const Eigen::Vector3d nz = normals.row (i).transpose ();
+      const double radius = options.radii[r] * scale;
       // Offsets scaled by the radius, so every value is scale-free.
-      std::vector<Eigen::Vector3d> d;
-      d.reserve (idx.size ());
-      for (auto j : idx)
-        if (j != i)
-          d.push_back ((surface.vertices.row (j).transpose () - p) / radius);
-      float* f = out.row (i).data () + kLocalFrameValuesPerRadius * r;
-      std::fill (f, f + kLocalFrameValuesPerRadius, 0.0f);
-      if (d.size () < 3 || nz.squaredNorm () == 0)
+      d.clear ();
+      for (std::size_t j = 0; j < idx.size () && sq[j] <= radius * radius; ++j)
+        if (idx[j] != i)
+          d.push_back ((surface.vertices.row (idx[j]).transpose () - p) / radius);
+      if (d.size () < 3)
         continue;
+      float* f = out.row (i).data () + kLocalFrameValuesPerRadius * r;
       // Dominant tangent direction.
       Eigen::Matrix3d cov = Eigen::Matrix3d::Zero ();
       for (const auto& v : d)

@@ -3,6 +3,7 @@
 #include <pcl_sgsoft/mesh/surface_properties.h>
 
 #include <chrono>
+#include <future>
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
@@ -57,7 +58,20 @@ computeShapeInputs (const Surface& surface, const ShapeInputOptions& o, ShapeInp
   const int n = unit.numVertices ();
   ShapeInputs in;
 
-  auto start = std::chrono::steady_clock::now ();
+  // The geodesic stage and the spectral + local stage are independent: they run side by side.
+  DescriptorMatrix hks, wks, local;
+  auto spectral_and_local = std::async (std::launch::async, [&] {
+    auto start = std::chrono::steady_clock::now ();
+    const Eigenpairs eig = smallestEigenpairs (cotangentLaplacian (unit), o.spectral.eigenpairs);
+    hks = heatKernelSignature (eig, o.spectral).array ().max (1e-12f).log ().matrix ();
+    wks = waveKernelSignature (eig, o.spectral).array ().max (1e-12f).log ().matrix ();
+    t.spectral = secondsSince (start);
+    start = std::chrono::steady_clock::now ();
+    local = localFrameDescriptors (unit, o.local);
+    t.local = secondsSince (start);
+  });
+
+  const auto start = std::chrono::steady_clock::now ();
   const auto solver = makeGeodesicSolver (unit);
   const int g = std::min (o.centres, n);
   const auto fps = farthestPointSampling (*solver, g);
@@ -75,16 +89,7 @@ computeShapeInputs (const Surface& surface, const ShapeInputOptions& o, ShapeInp
       in.centre_distances (a, b) = a == b ? 0.0f : std::max (0.0f, 0.5f * (fps.distances (a, in.centres[b]) +
                                                                           fps.distances (b, in.centres[a])));
   t.geodesics = secondsSince (start);
-
-  start = std::chrono::steady_clock::now ();
-  const Eigenpairs eig = smallestEigenpairs (cotangentLaplacian (unit), o.spectral.eigenpairs);
-  const DescriptorMatrix hks = heatKernelSignature (eig, o.spectral).array ().max (1e-12f).log ().matrix ();
-  const DescriptorMatrix wks = waveKernelSignature (eig, o.spectral).array ().max (1e-12f).log ().matrix ();
-  t.spectral = secondsSince (start);
-
-  start = std::chrono::steady_clock::now ();
-  const DescriptorMatrix local = localFrameDescriptors (unit, o.local);
-  t.local = secondsSince (start);
+  spectral_and_local.get (); // rethrows what the other stage threw
 
   in.features.resize (n, inputChannels (o));
   in.features << hks, wks, local;
