@@ -5,6 +5,7 @@
 //   sgsoft_eval --method NAME --dataset DIR [--dataset DIR ...] [--pairs N]
 //               [--save-maps OUTDIR] [--report OUT.json] [--cache DIR]
 //               [--split test|train] [--classes a,b,...] [--radius R] [--threads T]
+//               [--model FILE] [--random-rotation SEED] [--quiet]
 #include <pcl_sgsoft/eval/evaluation.h>
 #include <pcl_sgsoft/eval/report.h>
 
@@ -30,6 +31,7 @@ usage ()
   std::cerr << "usage: sgsoft_eval --method NAME --dataset DIR [--dataset DIR ...] [--pairs N]\n"
                "                   [--save-maps OUTDIR] [--report OUT.json] [--cache DIR]\n"
                "                   [--split test|train] [--classes a,b,...] [--radius R] [--threads T]\n"
+               "                   [--model FILE] [--random-rotation SEED] [--quiet]\n"
                "methods:";
   for (const auto& n : descriptorMethodNames ())
     std::cerr << ' ' << n;
@@ -97,6 +99,8 @@ main (int argc, char** argv)
         method_options.model_path = value ();
       else if (a == "--threads")
         method_options.threads = std::stoi (value ());
+      else if (a == "--random-rotation")
+        options.random_rotation_seed = std::stoull (value ());
       else if (a == "--quiet")
         options.progress = false;
       else if (a == "-h" || a == "--help")

@@ -1,8 +1,14 @@
-# Google Benchmark programs: run by hand (not by ctest), since timings depend on the machine's load.
+# Benchmark programs: run by hand (not by ctest), since timings depend on the machine's load.
+
+# One SGSoft pair end to end, with the time split and peak memory.
+add_executable(time_pair time_pair.cpp)
+target_link_libraries(time_pair PRIVATE pcl_sgsoft Threads::Threads)
+
+# Google Benchmark: geodesics against vertex count (needs the test shapes).
 find_package(benchmark REQUIRED)
-if(NOT TARGET sgsoft_test_support)
-  message(STATUS "benchmarks need the test support library (SGSOFT_BUILD_TESTS=ON); skipped")
-  return()
+if(TARGET sgsoft_test_support)
+  add_executable(bench_geodesics bench_geodesics.cpp)
+  target_link_libraries(bench_geodesics PRIVATE sgsoft_test_support benchmark::benchmark)
+else()
+  message(STATUS "bench_geodesics needs the test support library (SGSOFT_BUILD_TESTS=ON); skipped")
 endif()
-add_executable(bench_geodesics bench_geodesics.cpp)
-target_link_libraries(bench_geodesics PRIVATE sgsoft_test_support benchmark::benchmark)

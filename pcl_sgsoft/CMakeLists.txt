@@ -33,6 +33,8 @@ add_library(pcl_sgsoft SHARED
   src/eval/pcl_baselines.cpp
   src/eval/spectral_methods.cpp
   src/eval/sgsoft_method.cpp
+  src/features/sgsoft_feature.cpp
+  src/point_types.cpp
   src/eval/curve_plot.cpp
   src/eval/evaluation.cpp
   src/eval/report.cpp

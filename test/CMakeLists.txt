@@ -16,6 +16,7 @@ set(SGSOFT_TESTS
   test_field
   test_model
   test_training
+  test_feature
 )
 foreach(name ${SGSOFT_TESTS})
   add_executable(${name} ${name}.cpp)

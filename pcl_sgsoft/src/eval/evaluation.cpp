@@ -4,6 +4,8 @@
 #include <pcl_sgsoft/mesh/surface_io.h>
 #include <pcl_sgsoft/mesh/surface_properties.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -12,6 +14,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <random>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -36,6 +39,18 @@ struct ShapeData
   double descriptor_seconds = 0.0;
   std::vector<int> gt, sym_gt;
 };
+
+/** The surface turned by a uniformly random rotation (a random unit quaternion). */
+Surface
+randomlyRotated (const Surface& s, std::uint64_t seed)
+{
+  std::mt19937_64 rng (seed);
+  std::normal_distribution<double> normal;
+  const Eigen::Quaterniond q = Eigen::Quaterniond (normal (rng), normal (rng), normal (rng), normal (rng)).normalized ();
+  Surface out = s;
+  out.vertices = s.vertices * q.toRotationMatrix ().transpose ();
+  return out;
+}
 
 std::string
 formatEta (double seconds)
@@ -105,6 +120,8 @@ evaluate (const DescriptorMethod& method, const BenchmarkDataset& dataset, const
     const auto& info = dataset.shapes[static_cast<std::size_t> (index)];
     ShapeData d;
     d.surface = loadSurface (info.mesh_path);
+    if (options.random_rotation_seed != 0)
+      d.surface = randomlyRotated (d.surface, options.random_rotation_seed ^ std::hash<std::string> () (info.name));
     d.gt = readVts (info.gt_path);
     if (!info.sym_gt_path.empty ())
       d.sym_gt = readVts (info.sym_gt_path);

@@ -22,6 +22,9 @@ struct EvaluationOptions
   std::string save_maps_dir;        ///< write SRC__TGT.map files here when not empty
   std::string cache_dir;            ///< geodesic cache; empty = no disk cache
   bool progress = true;             ///< progress lines on stderr
+  /** When not 0: every shape is turned by its own random rotation (seeded by this value and the
+   * shape's name) before the method sees it, to measure dependence on orientation. */
+  std::uint64_t random_rotation_seed = 0;
 };
 
 /** \brief One evaluated pair. */

@@ -1,0 +1,82 @@
+// time_pair SRC TGT [--model FILE] [--repeat N]: one pair from loaded meshes to the map with the
+// SGSoft model, repeated; prints the median split (geodesics, spectral, local frames, network,
+// retrieval) and the peak resident memory. A benchmark program: run by hand, not by ctest.
+#include <pcl_sgsoft/eval/sgsoft_method.h>
+#include <pcl_sgsoft/mesh/surface_io.h>
+#include <pcl_sgsoft/model/sgsoft_model.h>
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <future>
+#include <iostream>
+#include <map>
+
+using namespace pcl::sgsoft;
+using Clock = std::chrono::steady_clock;
+
+int
+main (int argc, char** argv)
+{
+  if (argc < 3)
+  {
+    std::cerr << "usage: time_pair SRC TGT [--model FILE] [--repeat N]\n";
+    return 2;
+  }
+  std::string model_path = defaultModelPath ();
+  int repeat = 5;
+  for (int i = 3; i + 1 < argc; i += 2)
+  {
+    const std::string a = argv[i];
+    if (a == "--model")
+      model_path = argv[i + 1];
+    else if (a == "--repeat")
+      repeat = std::stoi (argv[i + 1]);
+  }
+  try
+  {
+    const auto model = SGSoftModel::load (model_path);
+    const Surface src = loadSurface (argv[1]), tgt = loadSurface (argv[2]);
+    std::map<std::string, std::vector<double>> t;
+    for (int r = 0; r < repeat; ++r)
+    {
+      const auto start = Clock::now ();
+      ShapeInputTimings ts, tt;
+      // The two shapes' inputs are independent and are computed side by side.
+      auto target_inputs = std::async (std::launch::async, [&] { return computeShapeInputs (tgt, model->config ().inputs, &tt); });
+      const auto si = computeShapeInputs (src, model->config ().inputs, &ts);
+      const auto ti = target_inputs.get ();
+      const auto inputs_done = Clock::now ();
+      const auto ds = model->describe (si), dt = model->describe (ti);
+      const auto network_done = Clock::now ();
+      const auto nn = exactNearestNeighbours (ds, dt, DescriptorMetric::Cosine);
+      const auto end = Clock::now ();
+      auto sec = [] (auto a, auto b) { return std::chrono::duration<double> (b - a).count (); };
+      t["geodesics (per shape, in parallel)"].push_back (std::max (ts.geodesics, tt.geodesics));
+      t["spectral (per shape)"].push_back (std::max (ts.spectral, tt.spectral));
+      t["local frames (per shape)"].push_back (std::max (ts.local, tt.local));
+      t["inputs, both shapes (wall)"].push_back (sec (start, inputs_done));
+      t["network, two passes"].push_back (sec (inputs_done, network_done));
+      t["retrieval"].push_back (sec (network_done, end));
+      t["total"].push_back (sec (start, end));
+      (void) nn;
+    }
+    std::cout << "pair " << argv[1] << " (" << src.numVertices () << " vertices) -> " << argv[2] << " ("
+              << tgt.numVertices () << " vertices), " << repeat << " runs, medians in seconds:\n";
+    for (auto& [name, v] : t)
+    {
+      std::sort (v.begin (), v.end ());
+      std::cout << "  " << name << ": " << v[v.size () / 2] << "\n";
+    }
+    rusage usage{};
+    getrusage (RUSAGE_SELF, &usage);
+    std::cout << "  peak resident memory: " << usage.ru_maxrss / 1024.0 << " MB\n";
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "time_pair: " << e.what () << "\n";
+    return 1;
+  }
+  return 0;
+}

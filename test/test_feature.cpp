@@ -1,0 +1,102 @@
+// pcl::SGSoftFeatureEstimation through PCL's own interface.
+#include "support/test_shapes.h"
+
+#include <pcl_sgsoft/features/sgsoft_feature.h>
+#include <pcl_sgsoft/mesh/pcl_conversions.h>
+
+#include <pcl/kdtree/kdtree_flann.h>
+
+#include <gtest/gtest.h>
+
+using namespace pcl::sgsoft;
+
+namespace {
+
+SGSoftModel::ConstPtr
+smallModel ()
+{
+  ModelConfig c;
+  c.inputs.centres = 32;
+  c.inputs.group_size = 16;
+  c.inputs.spectral.eigenpairs = 24;
+  c.vertex_width = 32;
+  c.token_width = 32;
+  c.layers = 1;
+  c.heads = 2;
+  c.ffn_width = 32;
+  c.descriptor_dim = 64; // the point type's size
+  c.parts = 4;
+  c.distance_quantiles = 8;
+  static const auto model = std::make_shared<const SGSoftModel> (c, 9);
+  return model;
+}
+
+} // namespace
+
+TEST (SGSoftFeatureEstimation, MeshDescriptorsMatchTheModelAndIndicesSelectRows)
+{
+  const Surface s = sgsoft_test::makeBumpyShape (1200);
+  const pcl::PolygonMesh mesh = toPolygonMesh (s);
+  pcl::SGSoftFeatureEstimation<pcl::PointXYZ> est;
+  est.setModel (smallModel ());
+  est.setInputMesh (mesh);
+  pcl::PointCloud<pcl::SGSoftSignature64> all;
+  est.compute (all);
+  ASSERT_EQ (all.size (), static_cast<std::size_t> (s.numVertices ()));
+  const DescriptorMatrix direct = smallModel ()->describe (s);
+  for (int k = 0; k < 64; ++k)
+    EXPECT_NEAR (all[10].descriptor[k], direct (10, k), 1e-5f);
+
+  // A subset of the points, computed with the whole surface.
+  pcl::IndicesPtr subset (new pcl::Indices{5, 500, 1000});
+  est.setIndices (subset);
+  pcl::PointCloud<pcl::SGSoftSignature64> some;
+  est.compute (some);
+  ASSERT_EQ (some.size (), 3u);
+  for (int k = 0; k < 64; ++k)
+    EXPECT_NEAR (some[1].descriptor[k], all[500].descriptor[k], 1e-5f);
+}
+
+TEST (SGSoftFeatureEstimation, RotatedInputGivesTheSameDescriptors)
+{
+  const Surface s = sgsoft_test::makeBumpyShape (1200);
+  pcl::PointCloud<pcl::SGSoftSignature64> a, b;
+  for (auto* out : {&a, &b})
+  {
+    pcl::SGSoftFeatureEstimation<pcl::PointXYZ> est;
+    est.setModel (smallModel ());
+    est.setInputMesh (toPolygonMesh (out == &a ? s : sgsoft_test::rigidlyMoved (s, 2.0)));
+    est.compute (*out);
+  }
+  double diff = 0;
+  for (std::size_t i = 0; i < a.size (); ++i)
+    for (int k = 0; k < 64; ++k)
+      diff += std::abs (a[i].descriptor[k] - b[i].descriptor[k]);
+  EXPECT_LT (diff / (a.size () * 64), 1e-3);
+}
+
+TEST (SGSoftFeatureEstimation, PointTypeWorksWithPclKdTree)
+{
+  const Surface s = sgsoft_test::makeBumpyShape (600);
+  pcl::SGSoftFeatureEstimation<pcl::PointXYZ> est;
+  est.setModel (smallModel ());
+  est.setInputMesh (toPolygonMesh (s));
+  pcl::PointCloud<pcl::SGSoftSignature64>::Ptr features (new pcl::PointCloud<pcl::SGSoftSignature64>);
+  est.compute (*features);
+  pcl::KdTreeFLANN<pcl::SGSoftSignature64> tree;
+  tree.setInputCloud (features);
+  pcl::Indices nn;
+  std::vector<float> sq;
+  ASSERT_EQ (tree.nearestKSearch ((*features)[42], 1, nn, sq), 1);
+  EXPECT_EQ (nn[0], 42);
+}
+
+TEST (SGSoftFeatureEstimation, EmptyInputFailsCleanly)
+{
+  pcl::SGSoftFeatureEstimation<pcl::PointXYZ> est;
+  est.setModel (smallModel ());
+  est.setInputCloud (pcl::PointCloud<pcl::PointXYZ>::Ptr (new pcl::PointCloud<pcl::PointXYZ>));
+  pcl::PointCloud<pcl::SGSoftSignature64> out;
+  est.compute (out);
+  EXPECT_TRUE (out.empty ());
+}
