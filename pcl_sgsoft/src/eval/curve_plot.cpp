@@ -158,7 +158,8 @@ drawLinePlot (const std::string& path, const std::vector<PlotSeries>& series, co
     const Rgb& c = kPalette[k % kPalette.size ()];
     for (std::size_t i = 1; i < std::min (s.x.size (), s.y.size ()); ++i)
       canvas.line (px (s.x[i - 1]), py (s.y[i - 1]), px (s.x[i]), py (s.y[i]), c, 3);
-    const int ly = top - 20 - 22 * static_cast<int> (k);
+    // Bottom right: cumulative curves rise towards the top left, so the legend stays clear of them.
+    const int ly = bottom + 24 + 22 * static_cast<int> (series.size () - 1 - k);
     canvas.line (right - 260, ly, right - 225, ly, c, 3);
     canvas.text (s.label, right - 215, ly, 0.0, 14);
   }
