@@ -125,7 +125,7 @@ TEST (Evaluation, MirroredOracleIsCountedAsFlipped)
   EvaluationOptions o;
   o.progress = false;
   const auto r = evaluate (Mirrored (), BenchmarkDataset::open (dir + "/data"), o);
-  EXPECT_EQ (r.flip_rate, 1.0);
+  EXPECT_EQ (r.flip_rate, 1.0) << r.pairs[0].mean_error << " " << r.pairs[0].sym_mean_error << " " << r.pairs[1].mean_error << " " << r.pairs[1].sym_mean_error;
   EXPECT_GT (r.mean_error, 0.1);
 }
 

@@ -15,18 +15,8 @@ namespace {
 SGSoftModel::ConstPtr
 smallModel ()
 {
-  ModelConfig c;
-  c.inputs.centres = 32;
-  c.inputs.group_size = 16;
-  c.inputs.spectral.eigenpairs = 24;
-  c.vertex_width = 32;
-  c.token_width = 32;
-  c.layers = 1;
-  c.heads = 2;
-  c.ffn_width = 32;
-  c.descriptor_dim = 64; // the point type's size
-  c.parts = 4;
-  c.distance_quantiles = 8;
+  // The descriptor size must be the point type's.
+  const ModelConfig c = sgsoft_test::smallModelConfig (pcl::SGSoftSignature64::descriptorSize (), 1);
   static const auto model = std::make_shared<const SGSoftModel> (c, 9);
   return model;
 }

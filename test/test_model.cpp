@@ -15,19 +15,7 @@ namespace {
 ModelConfig
 smallConfig ()
 {
-  ModelConfig c;
-  c.inputs.centres = 32;
-  c.inputs.group_size = 16;
-  c.inputs.spectral.eigenpairs = 24;
-  c.vertex_width = 32;
-  c.token_width = 32;
-  c.layers = 2;
-  c.heads = 2;
-  c.ffn_width = 64;
-  c.descriptor_dim = 16;
-  c.parts = 4;
-  c.distance_quantiles = 8;
-  return c;
+  return sgsoft_test::smallModelConfig ();
 }
 
 std::string

@@ -110,3 +110,25 @@ mirrored (const Surface& s)
 }
 
 } // namespace sgsoft_test
+
+namespace sgsoft_test {
+
+pcl::sgsoft::ModelConfig
+smallModelConfig (int descriptor_dim, int layers)
+{
+  pcl::sgsoft::ModelConfig c;
+  c.inputs.centres = 32;
+  c.inputs.group_size = 16;
+  c.inputs.spectral.eigenpairs = 24;
+  c.vertex_width = 32;
+  c.token_width = 32;
+  c.layers = layers;
+  c.heads = 2;
+  c.ffn_width = 64;
+  c.descriptor_dim = descriptor_dim;
+  c.parts = 4;
+  c.distance_quantiles = 8;
+  return c;
+}
+
+} // namespace sgsoft_test

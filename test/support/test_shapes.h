@@ -40,3 +40,13 @@ pcl::sgsoft::Surface
 mirrored (const pcl::sgsoft::Surface& s);
 
 } // namespace sgsoft_test
+
+#include <pcl_sgsoft/model/model_config.h>
+
+namespace sgsoft_test {
+
+/** A network small enough for tests (tens of thousands of parameters), with the given descriptor size. */
+pcl::sgsoft::ModelConfig
+smallModelConfig (int descriptor_dim = 16, int layers = 2);
+
+} // namespace sgsoft_test
