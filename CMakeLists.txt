@@ -23,7 +23,6 @@ include(SGSoftDependencies)
 # Caches (geodesic matrices, descriptors) live in the build tree by default,
 # never next to the read-only data.
 set(SGSOFT_DEFAULT_CACHE_DIR "${CMAKE_BINARY_DIR}/cache" CACHE PATH "Default cache directory")
-set(SGSOFT_SHARED_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH "Benchmark data directory")
 
 add_subdirectory(pcl_sgsoft)
 if(SGSOFT_BUILD_APPS)

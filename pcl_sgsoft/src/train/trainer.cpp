@@ -190,14 +190,7 @@ trainModel (const TrainConfig& c, bool restart)
 
   TrainingTemplate tmpl;
   std::vector<AnchoredShape> train, val;
-  loadRegisteredSet (c.data, c.model.inputs, tmpl, train);
-  if (!c.validation_shapes.empty ())
-  {
-    RegisteredSetOptions vo = c.data;
-    vo.shapes = c.validation_shapes;
-    TrainingTemplate unused;
-    loadRegisteredSet (vo, c.model.inputs, unused, val);
-  }
+  loadRegisteredSet (c.data, c.model.inputs, tmpl, train, c.validation_shapes, &val);
   std::cerr << "template " << tmpl.name << ": " << tmpl.surface.numVertices () << " vertices, " << tmpl.parts.count ()
             << " parts, field " << tmpl.field.weights.nonZeros () << " non-zeros; " << train.size () << " training and "
             << val.size () << " validation shapes\n";

@@ -62,13 +62,15 @@ isEvaluationOnly (const BenchmarkDataset& ds, const BenchmarkShape& shape)
 
 void
 loadRegisteredSet (const RegisteredSetOptions& o, const ShapeInputOptions& input_options, TrainingTemplate& tmpl,
-                   std::vector<AnchoredShape>& shapes)
+                   std::vector<AnchoredShape>& shapes, const std::vector<std::string>& validation_names,
+                   std::vector<AnchoredShape>* validation)
 {
   const auto ds = BenchmarkDataset::open (o.dataset);
   const auto& t = findShape (ds, o.template_shape);
-  for (const auto& name : o.shapes)
-    if (isEvaluationOnly (ds, findShape (ds, name)))
-      throw std::runtime_error (name + " is a test shape: training never uses test shapes");
+  for (const auto* names : {&o.shapes, &validation_names})
+    for (const auto& name : *names)
+      if (isEvaluationOnly (ds, findShape (ds, name)))
+        throw std::runtime_error (name + " is a test shape: training never uses test shapes");
   if (isEvaluationOnly (ds, t))
     throw std::runtime_error (t.name + " is a test shape and cannot be the template");
   if (t.sym_gt_path.empty ())
@@ -85,26 +87,31 @@ loadRegisteredSet (const RegisteredSetOptions& o, const ShapeInputOptions& input
   tmpl.field = buildCorrespondenceField (tmpl.surface, *tmpl.geodesics, tmpl.parts.labels, o.field);
   tmpl.inputs = cachedInputs (t.mesh_path, tmpl.surface, input_options, o.cache_dir);
 
-  shapes.clear ();
-  for (std::size_t i = 0; i < o.shapes.size (); ++i)
-  {
-    const auto& info = findShape (ds, o.shapes[i]);
-    AnchoredShape s;
-    s.name = info.name;
-    const Surface surface = loadSurface (info.mesh_path);
-    s.inputs = cachedInputs (info.mesh_path, surface, input_options, o.cache_dir);
-    // Line k of both .vts files names corresponding vertices.
-    const auto shape_gt = readVts (info.gt_path);
-    s.anchor.assign (static_cast<std::size_t> (surface.numVertices ()), -1);
-    for (std::size_t k = 0; k < shape_gt.size () && k < gt.size (); ++k)
-      if (shape_gt[k] >= 0 && shape_gt[k] < surface.numVertices ())
-        s.anchor[static_cast<std::size_t> (shape_gt[k])] = gt[k];
-    shapes.push_back (std::move (s));
-    const double elapsed = std::chrono::duration<double> (std::chrono::steady_clock::now () - start).count ();
-    std::cerr << "\r  shape inputs " << i + 1 << "/" << o.shapes.size () << "  (" << std::fixed << std::setprecision (0)
-              << elapsed << " s)" << std::defaultfloat << std::flush;
-  }
-  std::cerr << "\n";
+  const auto anchorShapes = [&] (const std::vector<std::string>& names, std::vector<AnchoredShape>& out) {
+    out.clear ();
+    for (std::size_t i = 0; i < names.size (); ++i)
+    {
+      const auto& info = findShape (ds, names[i]);
+      AnchoredShape s;
+      s.name = info.name;
+      const Surface surface = loadSurface (info.mesh_path);
+      s.inputs = cachedInputs (info.mesh_path, surface, input_options, o.cache_dir);
+      // Line k of both .vts files names corresponding vertices.
+      const auto shape_gt = readVts (info.gt_path);
+      s.anchor.assign (static_cast<std::size_t> (surface.numVertices ()), -1);
+      for (std::size_t k = 0; k < shape_gt.size () && k < gt.size (); ++k)
+        if (shape_gt[k] >= 0 && shape_gt[k] < surface.numVertices ())
+          s.anchor[static_cast<std::size_t> (shape_gt[k])] = gt[k];
+      out.push_back (std::move (s));
+      const double elapsed = std::chrono::duration<double> (std::chrono::steady_clock::now () - start).count ();
+      std::cerr << "\r  shape inputs " << i + 1 << "/" << names.size () << "  (" << std::fixed << std::setprecision (0)
+                << elapsed << " s)" << std::defaultfloat << std::flush;
+    }
+    std::cerr << "\n";
+  };
+  anchorShapes (o.shapes, shapes);
+  if (validation)
+    anchorShapes (validation_names, *validation);
 }
 
 } // namespace sgsoft

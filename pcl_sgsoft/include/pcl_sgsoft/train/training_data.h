@@ -50,10 +50,13 @@ struct RegisteredSetOptions
 
 /** \brief Builds the template (symmetry from its own .vts/.sym.vts, mirror-consistent geodesic parts,
  * the field S~) and anchors each training shape through the common ground-truth index set.
- * Progress goes to stderr; expensive per-shape work is cached. */
+ * Shapes named in \a validation_names are anchored the same way into \a validation (the
+ * template is built once for both). Progress goes to stderr; expensive per-shape work is cached. */
 void
 loadRegisteredSet (const RegisteredSetOptions& options, const ShapeInputOptions& input_options,
-                   TrainingTemplate& tmpl, std::vector<AnchoredShape>& shapes);
+                   TrainingTemplate& tmpl, std::vector<AnchoredShape>& shapes,
+                   const std::vector<std::string>& validation_names = {},
+                   std::vector<AnchoredShape>* validation = nullptr);
 
 } // namespace sgsoft
 } // namespace pcl
