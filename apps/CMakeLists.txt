@@ -4,3 +4,12 @@ foreach(app sgsoft_eval sgsoft_train)
   target_compile_definitions(${app} PRIVATE SGSOFT_DEFAULT_CACHE_DIR="${SGSOFT_DEFAULT_CACHE_DIR}")
   install(TARGETS ${app} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endforeach()
+
+# Apps that render link the visualisation library as well.
+set(SGSOFT_DEFAULT_MAKEHUMAN_DIR "${CMAKE_SOURCE_DIR}/../shared/data/MakeHuman" CACHE PATH "MakeHuman data folder")
+foreach(app sgsoft_synth)
+  add_executable(${app} ${app}.cpp)
+  target_link_libraries(${app} PRIVATE pcl_sgsoft pcl_sgsoft_vis nlohmann_json::nlohmann_json)
+  target_compile_definitions(${app} PRIVATE SGSOFT_DEFAULT_MAKEHUMAN_DIR="${SGSOFT_DEFAULT_MAKEHUMAN_DIR}")
+  install(TARGETS ${app} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endforeach()

@@ -38,6 +38,9 @@ add_library(pcl_sgsoft SHARED
   src/eval/curve_plot.cpp
   src/eval/evaluation.cpp
   src/eval/report.cpp
+  src/synth/makehuman_assets.cpp
+  src/synth/human_generator.cpp
+  src/synth/augmentation.cpp
 )
 add_library(pcl_sgsoft::pcl_sgsoft ALIAS pcl_sgsoft)
 
@@ -57,3 +60,12 @@ target_compile_definitions(pcl_sgsoft PUBLIC EIGEN_HAS_CXX17_OVERALIGN=0)
 # Where the shipped models live (the source tree; an install copies them to share/).
 target_compile_definitions(pcl_sgsoft PRIVATE SGSOFT_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
 target_compile_options(pcl_sgsoft PRIVATE -Wall -Wextra)
+
+# Rendering (windows and PNG screenshots) in its own library, so that users of the
+# core library do not need VTK's rendering and windowing modules.
+add_library(pcl_sgsoft_vis SHARED src/vis/shape_scene.cpp)
+add_library(pcl_sgsoft::pcl_sgsoft_vis ALIAS pcl_sgsoft_vis)
+target_link_libraries(pcl_sgsoft_vis PUBLIC pcl_sgsoft
+  PRIVATE VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::IOImage VTK::FiltersCore)
+vtk_module_autoinit(TARGETS pcl_sgsoft_vis MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+target_compile_options(pcl_sgsoft_vis PRIVATE -Wall -Wextra)

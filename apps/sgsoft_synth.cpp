@@ -1,0 +1,152 @@
+// sgsoft_synth --out DIR [--makehuman DIR] [--count N] [--seed S] [--rest] [--remesh EDGE]
+//              [--grid FILE.png] [--columns C]
+// Generates random MakeHuman bodies (shape and pose), each written as DIR/human_NNNN.off with
+// its parameters (human_NNNN.json). Vertex i of every body is template vertex i; with
+// --remesh (edge length in units of sqrt(area)) each body is isotropically remeshed and
+// human_NNNN.anchors gives each vertex's template vertex (one 0-based index per line).
+// --grid renders all bodies into one PNG (needs a display; run under xvfb-run -a).
+#include <pcl_sgsoft/mesh/surface_io.h>
+#include <pcl_sgsoft/synth/augmentation.h>
+#include <pcl_sgsoft/synth/human_generator.h>
+#include <pcl_sgsoft/vis/shape_scene.h>
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+namespace fs = std::filesystem;
+using namespace pcl::sgsoft;
+
+namespace {
+
+nlohmann::json
+describe (const HumanShape& s, const HumanPose& p)
+{
+  nlohmann::json j;
+  j["shape"] = {{"gender", s.gender}, {"age", s.age}, {"muscle", s.muscle}, {"weight", s.weight},
+                {"height", s.height}, {"proportions", s.proportions}, {"african", s.african},
+                {"asian", s.asian}, {"caucasian", s.caucasian}, {"extra_targets", s.extra_targets}};
+  for (const auto& [bone, a] : p.angles)
+    j["pose_radians"][bone] = {a[0], a[1], a[2]};
+  return j;
+}
+
+void
+usage ()
+{
+  std::cerr << "usage: sgsoft_synth --out DIR [--makehuman DIR] [--count N] [--seed S] [--rest] [--remesh EDGE]\n"
+               "                    [--grid FILE.png] [--columns C]\n";
+}
+
+} // namespace
+
+int
+main (int argc, char** argv)
+{
+  std::string out, grid, makehuman = SGSOFT_DEFAULT_MAKEHUMAN_DIR;
+  int count = 16, columns = 8;
+  unsigned long long seed = 1;
+  bool rest = false;
+  double remesh = 0;
+  try
+  {
+    for (int i = 1; i < argc; ++i)
+    {
+      const std::string a = argv[i];
+      auto value = [&] () -> std::string {
+        if (i + 1 >= argc)
+          throw std::invalid_argument (a + " needs a value");
+        return argv[++i];
+      };
+      if (a == "--out")
+        out = value ();
+      else if (a == "--makehuman")
+        makehuman = value ();
+      else if (a == "--count")
+        count = std::stoi (value ());
+      else if (a == "--seed")
+        seed = std::stoull (value ());
+      else if (a == "--rest")
+        rest = true;
+      else if (a == "--remesh")
+        remesh = std::stod (value ());
+      else if (a == "--grid")
+        grid = value ();
+      else if (a == "--columns")
+        columns = std::stoi (value ());
+      else if (a == "--help" || a == "-h")
+      {
+        usage ();
+        return 0;
+      }
+      else
+        throw std::invalid_argument ("unknown argument " + a);
+    }
+    if (out.empty () || count < 1)
+    {
+      usage ();
+      return 2;
+    }
+    fs::create_directories (out);
+    const auto start = std::chrono::steady_clock::now ();
+    auto assets = std::make_shared<const MakeHumanAssets> (makehuman);
+    const HumanGenerator generator (assets);
+    const Surface template_rest = generator.generate (HumanShape ());
+    const VertexColours template_colours = coordinateColours (template_rest);
+    std::vector<SceneShape> scene;
+    std::mt19937_64 rng (seed);
+    for (int k = 0; k < count; ++k)
+    {
+      const HumanShape shape = HumanGenerator::randomShape (rng);
+      const HumanPose pose = rest ? HumanPose () : HumanGenerator::randomPose (rng);
+      AnchoredSurface body = anchorToItself (generator.generate (shape, pose));
+      if (remesh > 0)
+        body = remeshIsotropic (body, remesh);
+      char stem[64];
+      std::snprintf (stem, sizeof stem, "human_%04d", k);
+      const fs::path base = fs::path (out) / stem;
+      saveOff (base.string () + ".off", body.surface);
+      std::ofstream (base.string () + ".json") << describe (shape, pose).dump (1) << "\n";
+      if (remesh > 0)
+      {
+        std::ofstream anchors (base.string () + ".anchors");
+        for (int a : body.anchors)
+          anchors << a << "\n";
+      }
+      if (!grid.empty ())
+      {
+        SceneShape s;
+        s.surface = body.surface;
+        s.colours.resize (body.surface.numVertices (), 3);
+        for (int i = 0; i < body.surface.numVertices (); ++i)
+          s.colours.row (i) = template_colours.row (body.anchors[static_cast<std::size_t> (i)]);
+        scene.push_back (std::move (s));
+      }
+      std::cerr << "\r[" << (k + 1) << "/" << count << "] " << stem << ".off (" << body.surface.numVertices ()
+                << " vertices)" << std::flush;
+    }
+    const double seconds = std::chrono::duration<double> (std::chrono::steady_clock::now () - start).count ();
+    std::cerr << "\n";
+    std::cout << "generated " << count << " bodies in " << seconds << " s (" << count / seconds
+              << " bodies/s, including loading the assets)\n";
+    if (!grid.empty ())
+    {
+      layoutGrid (scene, columns);
+      SceneOptions o;
+      o.width = 220 * std::min (columns, count);
+      o.height = 380 * ((count + columns - 1) / columns);
+      renderScenePng (scene, {}, o, grid);
+      std::cout << "grid: " << grid << "\n";
+    }
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "sgsoft_synth: " << e.what () << "\n";
+    return 1;
+  }
+  return 0;
+}
