@@ -23,6 +23,12 @@ include(SGSoftDependencies)
 # Caches (geodesic matrices, descriptors) live in the build tree by default,
 # never next to the read-only data.
 set(SGSOFT_DEFAULT_CACHE_DIR "${CMAKE_BINARY_DIR}/cache" CACHE PATH "Default cache directory")
+# The MakeHuman assets (CC0) the generator reads; read-only, never copied into the repository.
+set(SGSOFT_DEFAULT_MAKEHUMAN_DIR "${CMAKE_SOURCE_DIR}/../shared/data/MakeHuman" CACHE PATH "MakeHuman data folder")
+
+# The model the apps and pcl::SGSoftFeatureEstimation use when none is named: the one that
+# scores better on FAUST_a and TOSCA humans (see docs/BENCHMARKS.md).
+set(SGSOFT_DEFAULT_MODEL "human.sgsoft" CACHE STRING "File name (in models/) of the default model")
 
 add_subdirectory(pcl_sgsoft)
 if(SGSOFT_BUILD_APPS)
@@ -31,6 +37,10 @@ endif()
 if(SGSOFT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test)
+endif()
+option(SGSOFT_BUILD_EXAMPLES "Build the examples" ON)
+if(SGSOFT_BUILD_EXAMPLES)
+  add_subdirectory(examples)
 endif()
 if(SGSOFT_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -1,13 +1,23 @@
 // sgsoft_synth --out DIR [--makehuman DIR] [--count N] [--seed S] [--rest] [--remesh EDGE]
-//              [--grid FILE.png] [--columns C]
+//              [--grid FILE.png] [--columns C] [--vts]
 // Generates random MakeHuman bodies (shape and pose), each written as DIR/human_NNNN.off with
 // its parameters (human_NNNN.json). Vertex i of every body is template vertex i; with
 // --remesh (edge length in units of sqrt(area)) each body is isotropically remeshed and
-// human_NNNN.anchors gives each vertex's template vertex (one 0-based index per line).
+// human_NNNN.anchors gives each vertex's template vertex (one 0-based index per line) and
+// human_NNNN.labels its body part (skinning parts, see bodyPartScheme()).
+// Each body's remeshing edge length is EDGE times a random factor in [0.9, 1.1], so no two
+// bodies share a triangulation. --vts (with --remesh) writes ground truth in the FAUST
+// convention: line k of every human_NNNN.vts (1-based) names corresponding vertices, over
+// the template vertices that anchor a vertex of every body.
+// sgsoft_synth --training-set CONFIG.json [--cache DIR] builds (or completes, after a kill)
+// the synthetic training set a makehuman-source training configuration names, with the
+// per-shape network inputs cached, exactly as sgsoft_train will read it.
 // --grid renders all bodies into one PNG (needs a display; run under xvfb-run -a).
 #include <pcl_sgsoft/mesh/surface_io.h>
 #include <pcl_sgsoft/synth/augmentation.h>
 #include <pcl_sgsoft/synth/human_generator.h>
+#include <pcl_sgsoft/synth/human_template.h>
+#include <pcl_sgsoft/train/train_config.h>
 #include <pcl_sgsoft/vis/shape_scene.h>
 
 #include <nlohmann/json.hpp>
@@ -39,18 +49,51 @@ void
 usage ()
 {
   std::cerr << "usage: sgsoft_synth --out DIR [--makehuman DIR] [--count N] [--seed S] [--rest] [--remesh EDGE]\n"
-               "                    [--grid FILE.png] [--columns C]\n";
+               "                    [--grid FILE.png] [--columns C] [--vts]\n"
+               "       sgsoft_synth --training-set CONFIG.json [--cache DIR]\n";
 }
 
 } // namespace
 
 int
+buildTrainingSet (const std::string& config_path, const std::string& cache)
+{
+  auto config = loadTrainConfig (config_path);
+  if (!config.synthetic)
+    throw std::invalid_argument (config_path + ": data.source is not \"makehuman\"");
+  const std::string cache_dir = cache.empty () ? (config.data.cache_dir.empty () ? SGSOFT_DEFAULT_CACHE_DIR : config.data.cache_dir) : cache;
+  const auto start = std::chrono::steady_clock::now ();
+  const auto files = buildSyntheticSet (config.synthetic_set, &config.model.inputs, cache_dir);
+  const double seconds = std::chrono::duration<double> (std::chrono::steady_clock::now () - start).count ();
+  std::uintmax_t bytes = 0;
+  for (const auto& entry : fs::recursive_directory_iterator (config.synthetic_set.directory))
+    if (entry.is_regular_file ())
+      bytes += entry.file_size ();
+  std::cout << files.size () << " shapes (" << config.synthetic_set.bodies << " + " << config.synthetic_set.validation_bodies
+            << " validation bodies x " << config.synthetic_set.variants << " variants) in " << config.synthetic_set.directory
+            << ": " << bytes / 1e6 << " MB, " << seconds << " s (network inputs cached in " << cache_dir << ")\n";
+  return 0;
+}
+
+int
 main (int argc, char** argv)
 {
+  if (argc >= 3 && std::string (argv[1]) == "--training-set")
+  {
+    try
+    {
+      return buildTrainingSet (argv[2], argc >= 5 && std::string (argv[3]) == "--cache" ? argv[4] : "");
+    }
+    catch (const std::exception& e)
+    {
+      std::cerr << "sgsoft_synth: " << e.what () << "\n";
+      return 1;
+    }
+  }
   std::string out, grid, makehuman = SGSOFT_DEFAULT_MAKEHUMAN_DIR;
   int count = 16, columns = 8;
   unsigned long long seed = 1;
-  bool rest = false;
+  bool rest = false, vts = false;
   double remesh = 0;
   try
   {
@@ -76,6 +119,8 @@ main (int argc, char** argv)
         remesh = std::stod (value ());
       else if (a == "--grid")
         grid = value ();
+      else if (a == "--vts")
+        vts = true;
       else if (a == "--columns")
         columns = std::stoi (value ());
       else if (a == "--help" || a == "-h")
@@ -97,7 +142,10 @@ main (int argc, char** argv)
     const HumanGenerator generator (assets);
     const Surface template_rest = generator.generate (HumanShape ());
     const VertexColours template_colours = coordinateColours (template_rest);
+    const std::vector<int> body_parts = skinningPartLabels (*assets);
     std::vector<SceneShape> scene;
+    std::vector<std::vector<int>> first_vertex_of_anchor; // per body: template vertex -> its first vertex (-1)
+    std::vector<std::string> stems;
     std::mt19937_64 rng (seed);
     for (int k = 0; k < count; ++k)
     {
@@ -105,7 +153,7 @@ main (int argc, char** argv)
       const HumanPose pose = rest ? HumanPose () : HumanGenerator::randomPose (rng);
       AnchoredSurface body = anchorToItself (generator.generate (shape, pose));
       if (remesh > 0)
-        body = remeshIsotropic (body, remesh);
+        body = remeshIsotropic (body, remesh * std::uniform_real_distribution<double> (0.9, 1.1) (rng));
       char stem[64];
       std::snprintf (stem, sizeof stem, "human_%04d", k);
       const fs::path base = fs::path (out) / stem;
@@ -113,10 +161,17 @@ main (int argc, char** argv)
       std::ofstream (base.string () + ".json") << describe (shape, pose).dump (1) << "\n";
       if (remesh > 0)
       {
-        std::ofstream anchors (base.string () + ".anchors");
+        std::ofstream anchors (base.string () + ".anchors"), labels (base.string () + ".labels");
         for (int a : body.anchors)
+        {
           anchors << a << "\n";
+          labels << body_parts[static_cast<std::size_t> (a)] << "\n";
+        }
       }
+      stems.push_back (base.string ());
+      first_vertex_of_anchor.emplace_back (static_cast<std::size_t> (template_rest.numVertices ()), -1);
+      for (int i = body.surface.numVertices () - 1; i >= 0; --i)
+        first_vertex_of_anchor.back ()[static_cast<std::size_t> (body.anchors[static_cast<std::size_t> (i)])] = i;
       if (!grid.empty ())
       {
         SceneShape s;
@@ -133,6 +188,25 @@ main (int argc, char** argv)
     std::cerr << "\n";
     std::cout << "generated " << count << " bodies in " << seconds << " s (" << count / seconds
               << " bodies/s, including loading the assets)\n";
+    if (vts)
+    {
+      std::vector<int> common;
+      for (int t = 0; t < template_rest.numVertices (); ++t)
+      {
+        bool everywhere = true;
+        for (const auto& f : first_vertex_of_anchor)
+          everywhere = everywhere && f[static_cast<std::size_t> (t)] >= 0;
+        if (everywhere)
+          common.push_back (t);
+      }
+      for (std::size_t b = 0; b < stems.size (); ++b)
+      {
+        std::ofstream gt (stems[b] + ".vts");
+        for (int t : common)
+          gt << first_vertex_of_anchor[b][static_cast<std::size_t> (t)] + 1 << "\n";
+      }
+      std::cout << "ground truth: " << common.size () << " common points in each .vts\n";
+    }
     if (!grid.empty ())
     {
       layoutGrid (scene, columns);

@@ -7,12 +7,14 @@ add_library(pcl_sgsoft SHARED
   src/mesh/pcl_conversions.cpp
   src/mesh/cgal_conversions.cpp
   src/mesh/vertex_split.cpp
+  src/mesh/local_triangulation.cpp
   src/geodesics/geodesic_solver.cpp
   src/geodesics/heat_method.cpp
   src/geodesics/graph_geodesics.cpp
   src/geodesics/farthest_point_sampling.cpp
   src/geodesics/grouping.cpp
   src/registration/descriptor_matching.cpp
+  src/registration/sgsoft_registration.cpp
   src/descriptors/laplacian.cpp
   src/descriptors/spectral_descriptors.cpp
   src/descriptors/local_frame_descriptors.cpp
@@ -23,6 +25,8 @@ add_library(pcl_sgsoft SHARED
   src/model/threading.cpp
   src/field/correspondence_field.cpp
   src/train/training_data.cpp
+  src/train/input_cache.cpp
+  src/train/synthetic_set.cpp
   src/train/train_config.cpp
   src/train/trainer.cpp
   src/field/template_parts.cpp
@@ -41,6 +45,7 @@ add_library(pcl_sgsoft SHARED
   src/synth/makehuman_assets.cpp
   src/synth/human_generator.cpp
   src/synth/augmentation.cpp
+  src/synth/human_template.cpp
 )
 add_library(pcl_sgsoft::pcl_sgsoft ALIAS pcl_sgsoft)
 
@@ -58,7 +63,8 @@ if(OpenMP_CXX_FOUND)
 endif()
 target_compile_definitions(pcl_sgsoft PUBLIC EIGEN_HAS_CXX17_OVERALIGN=0)
 # Where the shipped models live (the source tree; an install copies them to share/).
-target_compile_definitions(pcl_sgsoft PRIVATE SGSOFT_MODELS_DIR="${CMAKE_SOURCE_DIR}/models")
+target_compile_definitions(pcl_sgsoft PRIVATE SGSOFT_MODELS_DIR="${CMAKE_SOURCE_DIR}/models"
+                                              SGSOFT_DEFAULT_MODEL="${SGSOFT_DEFAULT_MODEL}")
 target_compile_options(pcl_sgsoft PRIVATE -Wall -Wextra)
 
 # Rendering (windows and PNG screenshots) in its own library, so that users of the

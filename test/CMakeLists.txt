@@ -17,10 +17,14 @@ set(SGSOFT_TESTS
   test_model
   test_training
   test_feature
+  test_synth
+  test_registration
+  test_point_clouds
 )
 foreach(name ${SGSOFT_TESTS})
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE sgsoft_test_support GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE SGSOFT_TEST_MAKEHUMAN_DIR="${SGSOFT_DEFAULT_MAKEHUMAN_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
 
@@ -56,3 +60,20 @@ add_test(NAME consumer_project_builds_against_install
     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer_check
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_check.cmake)
 set_tests_properties(consumer_project_builds_against_install PROPERTIES TIMEOUT 900)
+
+# The apps on the shipped example shapes (map format, colours, labels, clear errors).
+add_test(NAME apps_match_and_transfer_labels
+  COMMAND ${CMAKE_COMMAND}
+    -DMATCH=$<TARGET_FILE:sgsoft_match> -DTRANSFER=$<TARGET_FILE:sgsoft_transfer_labels>
+    -DDATA=${CMAKE_SOURCE_DIR}/examples/data -DWORK=${CMAKE_CURRENT_BINARY_DIR}/apps_check
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/apps_check.cmake)
+
+# sgsoft_view's headless screenshot is a real render (under xvfb-run).
+add_executable(check_screenshot tools/check_screenshot.cpp)
+target_link_libraries(check_screenshot PRIVATE VTK::IOImage VTK::CommonCore VTK::CommonDataModel)
+add_test(NAME view_screenshot_is_a_real_render
+  COMMAND ${CMAKE_COMMAND}
+    -DVIEW=$<TARGET_FILE:sgsoft_view> -DCHECK=$<TARGET_FILE:check_screenshot>
+    -DBLANK=${CMAKE_CURRENT_SOURCE_DIR}/data/blank.png
+    -DDATA=${CMAKE_SOURCE_DIR}/examples/data -DWORK=${CMAKE_CURRENT_BINARY_DIR}/view_check
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/view_check.cmake)

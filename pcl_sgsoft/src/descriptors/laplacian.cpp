@@ -1,4 +1,5 @@
 #include <pcl_sgsoft/descriptors/laplacian.h>
+#include <pcl_sgsoft/mesh/local_triangulation.h>
 
 #include <Spectra/MatOp/SparseSymMatProd.h>
 #include <Spectra/MatOp/SymShiftInvert.h>
@@ -43,6 +44,21 @@ cotangentLaplacian (const Surface& s)
   out.stiffness.resize (n, n);
   out.stiffness.setFromTriplets (t.begin (), t.end ());
   return out;
+}
+
+Laplacian
+pointCloudLaplacian (const Surface& cloud)
+{
+  Laplacian l = cotangentLaplacian (localTriangulation (cloud));
+  l.stiffness /= kLocalTriangulationMultiplicity;
+  l.mass /= kLocalTriangulationMultiplicity;
+  return l;
+}
+
+Laplacian
+surfaceLaplacian (const Surface& surface)
+{
+  return surface.isPointCloud () ? pointCloudLaplacian (surface) : cotangentLaplacian (surface);
 }
 
 Eigenpairs

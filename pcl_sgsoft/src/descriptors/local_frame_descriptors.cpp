@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <queue>
 #include <cmath>
 
 namespace pcl {
@@ -15,16 +16,22 @@ namespace {
 
 using RowMatrix3 = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
 
-/** PCA normals for a cloud, flipped to point away from the centroid (a heuristic for closed shapes). */
+/** PCA normals for a cloud, oriented consistently by propagation (Hoppe et al. 1992): a
+ * minimum spanning tree over the k-NN graph weighted by 1 - |n_i . n_j| carries the
+ * orientation from the point farthest from the centroid, whose normal is made to point
+ * outward. Flipping each normal away from the centroid instead fails wherever the outward
+ * direction faces the body's axis (inner thighs, the insides of bent arms). */
 RowMatrix3
 cloudNormals (const Surface& s, pcl::KdTreeFLANN<pcl::PointXYZ>& tree, const pcl::PointCloud<pcl::PointXYZ>& cloud)
 {
-  RowMatrix3 n (s.numVertices (), 3);
+  const int count = s.numVertices ();
+  RowMatrix3 n (count, 3);
   const Eigen::RowVector3d centroid = s.vertices.colwise ().mean ();
-  pcl::Indices idx;
+  std::vector<pcl::Indices> neighbours (static_cast<std::size_t> (count));
   std::vector<float> sq;
-  for (int i = 0; i < s.numVertices (); ++i)
+  for (int i = 0; i < count; ++i)
   {
+    pcl::Indices& idx = neighbours[static_cast<std::size_t> (i)];
     tree.nearestKSearch (cloud[static_cast<std::size_t> (i)], 16, idx, sq);
     Eigen::Matrix3d cov = Eigen::Matrix3d::Zero ();
     Eigen::Vector3d mean = Eigen::Vector3d::Zero ();
@@ -37,15 +44,55 @@ cloudNormals (const Surface& s, pcl::KdTreeFLANN<pcl::PointXYZ>& tree, const pcl
       cov += d * d.transpose ();
     }
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es (cov);
-    Eigen::Vector3d normal = es.eigenvectors ().col (0);
-    if (normal.dot ((s.vertices.row (i) - centroid).transpose ()) < 0)
-      normal = -normal;
-    n.row (i) = normal.transpose ();
+    n.row (i) = es.eigenvectors ().col (0).transpose ();
+  }
+  std::vector<char> done (static_cast<std::size_t> (count), 0);
+  using Edge = std::pair<double, std::pair<int, int>>; // (weight, (from, to))
+  std::priority_queue<Edge, std::vector<Edge>, std::greater<Edge>> queue;
+  int oriented = 0;
+  while (oriented < count)
+  {
+    // Seed each piece at its point farthest from the centroid, normal pointing outward.
+    int seed = -1;
+    double far = -1;
+    for (int i = 0; i < count; ++i)
+      if (!done[static_cast<std::size_t> (i)] && (s.vertices.row (i) - centroid).squaredNorm () > far)
+      {
+        far = (s.vertices.row (i) - centroid).squaredNorm ();
+        seed = i;
+      }
+    if (n.row (seed).dot (s.vertices.row (seed) - centroid) < 0)
+      n.row (seed) *= -1.0;
+    queue.push ({0.0, {seed, seed}});
+    while (!queue.empty ())
+    {
+      const auto [w, edge] = queue.top ();
+      queue.pop ();
+      const int to = edge.second;
+      if (done[static_cast<std::size_t> (to)])
+        continue;
+      if (n.row (to).dot (n.row (edge.first)) < 0)
+        n.row (to) *= -1.0;
+      done[static_cast<std::size_t> (to)] = 1;
+      ++oriented;
+      for (auto j : neighbours[static_cast<std::size_t> (to)])
+        if (!done[static_cast<std::size_t> (j)])
+          queue.push ({1.0 - std::abs (n.row (to).dot (n.row (j))), {to, j}});
+    }
   }
   return n;
 }
 
 } // namespace
+
+Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>
+pointCloudNormals (const Surface& cloud)
+{
+  auto pcl_cloud = toPointCloud (cloud);
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+  tree.setInputCloud (pcl_cloud);
+  return cloudNormals (cloud, tree, *pcl_cloud);
+}
 
 int
 localFrameDescriptorSize (const LocalFrameOptions& options)
@@ -62,6 +109,9 @@ localFrameDescriptors (const Surface& surface, const LocalFrameOptions& options)
   tree.setInputCloud (cloud);
   const RowMatrix3 normals = surface.isPointCloud () ? cloudNormals (surface, tree, *cloud) : vertexNormals (surface);
   const double scale = surfaceScale (surface);
+  // Each neighbour stands for its share of the surface, so the moments approximate surface
+  // integrals and do not depend on how densely (or unevenly) the surface is sampled.
+  const Eigen::VectorXd share = surface.isPointCloud () ? Eigen::VectorXd::Ones (n) : vertexAreas (surface);
 
   DescriptorMatrix out (n, localFrameDescriptorSize (options));
   out.setZero ();
@@ -72,6 +122,7 @@ localFrameDescriptors (const Surface& surface, const LocalFrameOptions& options)
   pcl::Indices idx;
   std::vector<float> sq;
   std::vector<Eigen::Vector3d> d;
+  std::vector<double> w;
   for (int i = 0; i < n; ++i)
   {
     tree.radiusSearch ((*cloud)[static_cast<std::size_t> (i)], largest, idx, sq); // sorted by distance
@@ -84,47 +135,55 @@ localFrameDescriptors (const Surface& surface, const LocalFrameOptions& options)
       const double radius = options.radii[r] * scale;
       // Offsets scaled by the radius, so every value is scale-free.
       d.clear ();
+      w.clear ();
+      double total = 0;
       for (std::size_t j = 0; j < idx.size () && sq[j] <= radius * radius; ++j)
         if (idx[j] != i)
+        {
           d.push_back ((surface.vertices.row (idx[j]).transpose () - p) / radius);
-      if (d.size () < 3)
+          w.push_back (share[idx[j]]);
+          total += share[idx[j]];
+        }
+      if (d.size () < 3 || !(total > 0))
         continue;
       float* f = out.row (i).data () + kLocalFrameValuesPerRadius * r;
       // Dominant tangent direction.
       Eigen::Matrix3d cov = Eigen::Matrix3d::Zero ();
-      for (const auto& v : d)
+      for (std::size_t j = 0; j < d.size (); ++j)
       {
-        const Eigen::Vector3d t = v - v.dot (nz) * nz;
-        cov += t * t.transpose ();
+        const Eigen::Vector3d t = d[j] - d[j].dot (nz) * nz;
+        cov += w[j] * t * t.transpose ();
       }
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es (cov);
       Eigen::Vector3d x = es.eigenvectors ().col (2);
       x = (x - x.dot (nz) * nz).normalized ();
       double third = 0;
-      for (const auto& v : d)
-        third += std::pow (v.dot (x), 3);
+      for (std::size_t j = 0; j < d.size (); ++j)
+        third += w[j] * std::pow (d[j].dot (x), 3);
       if (third < 0)
         x = -x;
       const Eigen::Vector3d y = nz.cross (x); // right-handed: (x, y, n)
       double m[kLocalFrameValuesPerRadius] = {0};
-      for (const auto& v : d)
+      for (std::size_t j = 0; j < d.size (); ++j)
       {
+        const Eigen::Vector3d& v = d[j];
         const double a = v.dot (x), b = v.dot (y), c = v.dot (nz);
-        m[0] += c;         // height: curvature sign and size
-        m[1] += a * a;     // spread along x
-        m[2] += b * b;     // spread along y
-        m[3] += c * c;
-        m[4] += a * c;     // bending along x
-        m[5] += a * a * a; // asymmetry along x (>= 0 by the sign rule)
-        m[6] += b * c;     // odd in y: changes sign under reflection
-        m[7] += a * b;     // odd in y
-        m[8] += a * b * c; // odd in y
-        m[9] += b * b * c;
-        m[10] += a * a * c;
-        m[11] += b * b * b; // odd in y
+        const double wj = w[j] / total;
+        m[0] += wj * c;    // height: curvature sign and size
+        m[1] += wj * a * a;     // spread along x
+        m[2] += wj * b * b;     // spread along y
+        m[3] += wj * c * c;
+        m[4] += wj * a * c;     // bending along x
+        m[5] += wj * a * a * a; // asymmetry along x (>= 0 by the sign rule)
+        m[6] += wj * b * c;     // odd in y: changes sign under reflection
+        m[7] += wj * a * b;     // odd in y
+        m[8] += wj * a * b * c; // odd in y
+        m[9] += wj * b * b * c;
+        m[10] += wj * a * a * c;
+        m[11] += wj * b * b * b; // odd in y
       }
       for (int k = 0; k < kLocalFrameValuesPerRadius; ++k)
-        f[k] = static_cast<float> (m[k] / static_cast<double> (d.size ()));
+        f[k] = static_cast<float> (m[k]);
     }
   }
   return out;

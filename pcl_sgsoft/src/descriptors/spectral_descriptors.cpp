@@ -10,11 +10,9 @@ namespace sgsoft {
 Eigenpairs
 unitAreaEigenpairs (const Surface& surface, int count)
 {
-  if (surface.isPointCloud ())
-    throw SurfaceError (surface.origin + ": spectral descriptors need a triangle mesh (point-cloud Laplacian not implemented)");
   Surface unit = surface;
   normalizeToUnitArea (unit);
-  return smallestEigenpairs (cotangentLaplacian (unit), count);
+  return smallestEigenpairs (surfaceLaplacian (unit), count);
 }
 
 DescriptorMatrix

@@ -1,6 +1,9 @@
 #include <pcl_sgsoft/eval/geodesic_error.h>
 
+#include <pcl_sgsoft/mesh/surface_properties.h>
+
 #include <algorithm>
+#include <map>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -29,6 +32,35 @@ geodesicErrors (const DistanceMatrix& target_distances, double target_sqrt_area,
     // Distances from the true target vertex; the heat method leaves a tiny value at the source itself.
     const int p = map[static_cast<std::size_t> (s)];
     errors[k] = p == t ? 0.0 : std::max (0.0f, target_distances (t, p)) / target_sqrt_area;
+  }
+  return errors;
+}
+
+std::vector<double>
+geodesicErrorsOnSurface (const Surface& target, const std::vector<int>& map, const std::vector<int>& source_gt,
+                         const std::vector<int>& target_gt)
+{
+  if (source_gt.size () != target_gt.size ())
+    throw std::invalid_argument ("ground truths differ in length (" + std::to_string (source_gt.size ()) + " vs " +
+                                 std::to_string (target_gt.size ()) + " lines)");
+  const auto solver = makeGeodesicSolver (target);
+  const double scale = surfaceScale (target);
+  std::map<int, Eigen::VectorXd> from;
+  std::vector<double> errors (source_gt.size ());
+  for (std::size_t k = 0; k < source_gt.size (); ++k)
+  {
+    const int s = source_gt[k], t = target_gt[k];
+    if (s < 0 || s >= static_cast<int> (map.size ()) || t < 0 || t >= target.numVertices ())
+      throw std::out_of_range ("ground-truth line " + std::to_string (k + 1) + " names a vertex outside the shapes");
+    const int p = map[static_cast<std::size_t> (s)];
+    if (p < 0 || p >= target.numVertices ())
+      throw std::out_of_range ("the map sends source vertex " + std::to_string (s) + " outside the target");
+    if (p == t)
+      continue;
+    auto it = from.find (t);
+    if (it == from.end ())
+      it = from.emplace (t, solver->distancesFrom (t)).first;
+    errors[k] = std::max (0.0, it->second[p]) / scale;
   }
   return errors;
 }

@@ -41,7 +41,7 @@ GeodesicSolver::Ptr
 makeGeodesicSolver (const Surface& surface)
 {
   if (surface.isPointCloud ())
-    return std::make_shared<GraphGeodesics> (surface);
+    return std::make_shared<GraphGeodesics> (surface, 10, true); // scans often fall apart into pieces
   return std::make_shared<HeatMethodGeodesics> (surface);
 }
 

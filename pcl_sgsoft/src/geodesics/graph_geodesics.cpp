@@ -13,7 +13,7 @@
 namespace pcl {
 namespace sgsoft {
 
-GraphGeodesics::GraphGeodesics (const Surface& surface, int k)
+GraphGeodesics::GraphGeodesics (const Surface& surface, int k, bool bridge_components)
 {
   const int n = surface.numVertices ();
   if (n == 0)
@@ -46,12 +46,81 @@ GraphGeodesics::GraphGeodesics (const Surface& surface, int k)
     a.erase (std::unique (a.begin (), a.end (), [] (const auto& x, const auto& y) { return x.first == y.first; }),
              a.end ());
   }
+  if (bridge_components)
+    bridgeComponents (surface);
   const Eigen::VectorXd d = distancesFrom (0);
   const auto unreachable = (d.array () == std::numeric_limits<double>::infinity ()).count ();
   if (unreachable > 0)
     throw SurfaceError (surface.origin + ": the " + std::to_string (k) + "-NN graph is disconnected (" +
                         std::to_string (unreachable) + " of " + std::to_string (n) +
                         " points unreachable from point 0); increase k or remove outliers");
+}
+
+void
+GraphGeodesics::bridgeComponents (const Surface& surface)
+{
+  const int n = numVertices ();
+  for (;;)
+  {
+    // Label the pieces by breadth-first search.
+    std::vector<int> piece (static_cast<std::size_t> (n), -1);
+    std::vector<int> sizes;
+    for (int start = 0; start < n; ++start)
+    {
+      if (piece[static_cast<std::size_t> (start)] >= 0)
+        continue;
+      const int id = static_cast<int> (sizes.size ());
+      sizes.push_back (0);
+      std::vector<int> stack{start};
+      piece[static_cast<std::size_t> (start)] = id;
+      while (!stack.empty ())
+      {
+        const int u = stack.back ();
+        stack.pop_back ();
+        ++sizes.back ();
+        for (const auto& e : adjacency_[static_cast<std::size_t> (u)])
+          if (piece[static_cast<std::size_t> (e.first)] < 0)
+          {
+            piece[static_cast<std::size_t> (e.first)] = id;
+            stack.push_back (e.first);
+          }
+      }
+    }
+    if (sizes.size () <= 1)
+      return;
+    // The smallest piece joins the rest through its closest pair of points.
+    const int small = static_cast<int> (std::min_element (sizes.begin (), sizes.end ()) - sizes.begin ());
+    auto rest = pcl::make_shared<pcl::PointCloud<pcl::PointXYZ>> ();
+    std::vector<int> rest_index;
+    for (int i = 0; i < n; ++i)
+      if (piece[static_cast<std::size_t> (i)] != small)
+      {
+        rest->push_back (pcl::PointXYZ (static_cast<float> (surface.vertices (i, 0)), static_cast<float> (surface.vertices (i, 1)),
+                                        static_cast<float> (surface.vertices (i, 2))));
+        rest_index.push_back (i);
+      }
+    pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+    tree.setInputCloud (rest);
+    pcl::Indices idx (1);
+    std::vector<float> sq (1);
+    int best_from = -1, best_to = -1;
+    float best = std::numeric_limits<float>::infinity ();
+    for (int i = 0; i < n; ++i)
+      if (piece[static_cast<std::size_t> (i)] == small)
+      {
+        const pcl::PointXYZ p (static_cast<float> (surface.vertices (i, 0)), static_cast<float> (surface.vertices (i, 1)),
+                               static_cast<float> (surface.vertices (i, 2)));
+        if (tree.nearestKSearch (p, 1, idx, sq) == 1 && sq[0] < best)
+        {
+          best = sq[0];
+          best_from = i;
+          best_to = rest_index[static_cast<std::size_t> (idx[0])];
+        }
+      }
+    const double w = (surface.vertices.row (best_from) - surface.vertices.row (best_to)).norm ();
+    adjacency_[static_cast<std::size_t> (best_from)].emplace_back (best_to, w);
+    adjacency_[static_cast<std::size_t> (best_to)].emplace_back (best_from, w);
+  }
 }
 
 Eigen::VectorXd

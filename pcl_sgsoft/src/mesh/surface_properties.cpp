@@ -1,5 +1,6 @@
 #include <pcl_sgsoft/mesh/surface_properties.h>
 
+#include <pcl_sgsoft/mesh/local_triangulation.h>
 #include <pcl_sgsoft/mesh/pcl_conversions.h>
 
 #include <pcl/kdtree/kdtree_flann.h>
@@ -97,7 +98,7 @@ meanCurvatureMagnitude (const Surface& s)
 double
 normalizeToUnitArea (Surface& s)
 {
-  const double area = totalArea (s);
+  const double area = s.isPointCloud () ? std::pow (surfaceScale (s), 2) : totalArea (s);
   Eigen::RowVector3d centre;
   if (s.isPointCloud () || area <= 0)
     centre = s.vertices.colwise ().mean ();
@@ -107,7 +108,7 @@ normalizeToUnitArea (Surface& s)
     centre = (s.vertices.array ().colwise () * w.array ()).colwise ().sum () / w.sum ();
   }
   s.vertices.rowwise () -= centre;
-  if (area <= 0)
+  if (!(area > 0))
     return 1.0;
   const double scale = 1.0 / std::sqrt (area);
   s.vertices *= scale;
@@ -119,20 +120,9 @@ surfaceScale (const Surface& surface)
 {
   if (!surface.isPointCloud ())
     return std::sqrt (totalArea (surface));
-  // A cloud: each point stands for a patch of about (spacing^2 * sqrt(3)/2), spacing = mean nearest-neighbour distance.
-  auto cloud = toPointCloud (surface);
-  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
-  tree.setInputCloud (cloud);
-  pcl::Indices idx;
-  std::vector<float> sq;
-  double spacing = 0;
-  for (const auto& p : *cloud)
-  {
-    tree.nearestKSearch (p, 2, idx, sq);
-    spacing += sq.size () > 1 ? std::sqrt (sq[1]) : 0.0;
-  }
-  spacing /= static_cast<double> (std::max<std::size_t> (1, cloud->size ()));
-  return std::sqrt (static_cast<double> (cloud->size ()) * spacing * spacing * std::sqrt (3.0) / 2.0);
+  // A cloud: the area of its umbrella triangles, each counted once per fan it belongs to.
+  const Surface soup = localTriangulation (surface);
+  return std::sqrt (totalArea (soup) / kLocalTriangulationMultiplicity);
 }
 
 } // namespace sgsoft

@@ -62,7 +62,7 @@ computeShapeInputs (const Surface& surface, const ShapeInputOptions& o, ShapeInp
   DescriptorMatrix hks, wks, local;
   auto spectral_and_local = std::async (std::launch::async, [&] {
     auto start = std::chrono::steady_clock::now ();
-    const Eigenpairs eig = smallestEigenpairs (cotangentLaplacian (unit), o.spectral.eigenpairs);
+    const Eigenpairs eig = smallestEigenpairs (surfaceLaplacian (unit), o.spectral.eigenpairs);
     hks = heatKernelSignature (eig, o.spectral).array ().max (1e-12f).log ().matrix ();
     wks = waveKernelSignature (eig, o.spectral).array ().max (1e-12f).log ().matrix ();
     t.spectral = secondsSince (start);

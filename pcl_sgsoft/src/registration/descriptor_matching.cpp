@@ -1,6 +1,8 @@
 #include <pcl_sgsoft/registration/descriptor_matching.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -9,7 +11,7 @@ namespace sgsoft {
 
 NearestNeighbours
 exactNearestNeighbours (const DescriptorMatrix& query, const DescriptorMatrix& reference, DescriptorMetric metric,
-                        int block_rows)
+                        int block_rows, bool with_second_best)
 {
   if (query.cols () != reference.cols ())
     throw std::invalid_argument ("exactNearestNeighbours: descriptor sizes differ (" + std::to_string (query.cols ()) +
@@ -32,6 +34,8 @@ exactNearestNeighbours (const DescriptorMatrix& query, const DescriptorMatrix& r
   NearestNeighbours out;
   out.index.resize (static_cast<std::size_t> (query.rows ()));
   out.score.resize (static_cast<std::size_t> (query.rows ()));
+  if (with_second_best)
+    out.second_score.resize (static_cast<std::size_t> (query.rows ()));
   Eigen::MatrixXf products;
   for (Eigen::Index start = 0; start < qry.rows (); start += block_rows)
   {
@@ -51,6 +55,22 @@ exactNearestNeighbours (const DescriptorMatrix& query, const DescriptorMatrix& r
         out.score[i] = (qry.row (start + r) - ref.row (best)).squaredNorm ();
       }
       out.index[i] = static_cast<int> (best);
+      if (with_second_best)
+      {
+        float second = metric == DescriptorMetric::Cosine ? -2.0f : std::numeric_limits<float>::infinity ();
+        for (Eigen::Index c = 0; c < products.cols (); ++c)
+        {
+          if (c == best)
+            continue;
+          if (metric == DescriptorMetric::Cosine)
+            second = std::max (second, products (r, c));
+          else
+            second = std::min (second, ref_sq[c] - 2.0f * products (r, c));
+        }
+        if (metric == DescriptorMetric::Euclidean && std::isfinite (second))
+          second += qry.row (start + r).squaredNorm ();
+        out.second_score[i] = second;
+      }
     }
   }
   return out;

@@ -29,8 +29,8 @@ namespace PMP = CGAL::Polygon_mesh_processing;
 using Primitive = CGAL::AABB_face_graph_triangle_primitive<CgalMesh>;
 using AabbTree = CGAL::AABB_tree<CGAL::AABB_traits<CgalKernel, Primitive>>;
 
-/** Closest-point tracing of \a points onto \a source: each point takes the anchor of the
- * corner with the largest barycentric weight of the face it lands on. */
+} // namespace
+
 std::vector<int>
 traceAnchors (const AnchoredSurface& source, const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>& points)
 {
@@ -60,7 +60,6 @@ traceAnchors (const AnchoredSurface& source, const Eigen::Matrix<double, Eigen::
   return anchors;
 }
 
-} // namespace
 } // namespace sgsoft
 } // namespace pcl
 

@@ -97,10 +97,40 @@ loadTrainConfig (const std::string& path)
     if (j.contains ("data"))
     {
       const auto& d = j["data"];
+      std::string source = "registered";
+      get (d, "source", source);
+      if (source != "registered" && source != "makehuman")
+        throw std::runtime_error ("data.source must be \"registered\" or \"makehuman\"");
+      c.synthetic = source == "makehuman";
+      get (d, "makehuman", c.synthetic_set.makehuman_dir);
+      get (d, "set_dir", c.synthetic_set.directory);
+      get (d, "bodies", c.synthetic_set.bodies);
+      get (d, "variants", c.synthetic_set.variants);
+      get (d, "validation_bodies", c.synthetic_set.validation_bodies);
+      get (d, "template_vertices", c.synthetic_set.template_vertices);
+      get (d, "set_seed", c.synthetic_set.seed);
       get (d, "dataset", c.data.dataset);
       get (d, "template", c.data.template_shape);
       get (d, "parts", c.data.parts);
       get (d, "midline_radius", c.data.midline_radius);
+      get (d, "remeshed_variants", c.data.remeshed_variants);
+      std::vector<double> range;
+      if (d.contains ("remesh_edge"))
+      {
+        get (d, "remesh_edge", range);
+        if (range.size () != 2 || !(range[0] > 0) || range[1] < range[0])
+          throw std::runtime_error ("remesh_edge must be [min, max] with 0 < min <= max");
+        c.data.remesh_edge_min = range[0];
+        c.data.remesh_edge_max = range[1];
+      }
+      if (d.contains ("decimate_keep"))
+      {
+        get (d, "decimate_keep", range);
+        if (range.size () != 2 || !(range[0] > 0) || range[1] < range[0] || range[1] > 1)
+          throw std::runtime_error ("decimate_keep must be [min, max] with 0 < min <= max <= 1");
+        c.data.decimate_keep_min = range[0];
+        c.data.decimate_keep_max = range[1];
+      }
       std::vector<std::string> train, validation;
       get (d, "train", train);
       get (d, "validation", validation);
@@ -127,7 +157,13 @@ loadTrainConfig (const std::string& path)
     throw std::runtime_error (path + ": field '" + field_name + "': " + e.what ());
   }
   c.model.parts = c.data.parts;
-  if (c.data.dataset.empty () || c.data.template_shape.empty () || c.data.shapes.empty ())
+  if (c.synthetic)
+  {
+    if (c.synthetic_set.makehuman_dir.empty () || c.synthetic_set.directory.empty () || c.synthetic_set.bodies < 1 ||
+        c.synthetic_set.variants < 1)
+      throw std::runtime_error (path + ": data.makehuman, data.set_dir, data.bodies >= 1 and data.variants >= 1 are required");
+  }
+  else if (c.data.dataset.empty () || c.data.template_shape.empty () || c.data.shapes.empty ())
     throw std::runtime_error (path + ": data.dataset, data.template and data.train are required");
   if (c.output.empty () || c.checkpoint_dir.empty ())
     throw std::runtime_error (path + ": output and checkpoint_dir are required");

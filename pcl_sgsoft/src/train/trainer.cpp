@@ -190,7 +190,10 @@ trainModel (const TrainConfig& c, bool restart)
 
   TrainingTemplate tmpl;
   std::vector<AnchoredShape> train, val;
-  loadRegisteredSet (c.data, c.model.inputs, tmpl, train, c.validation_shapes, &val);
+  if (c.synthetic)
+    loadSyntheticSet (c.synthetic_set, c.model.inputs, c.data, tmpl, train, &val);
+  else
+    loadRegisteredSet (c.data, c.model.inputs, tmpl, train, c.validation_shapes, &val);
   std::cerr << "template " << tmpl.name << ": " << tmpl.surface.numVertices () << " vertices, " << tmpl.parts.count ()
             << " parts, field " << tmpl.field.weights.nonZeros () << " non-zeros; " << train.size () << " training and "
             << val.size () << " validation shapes\n";

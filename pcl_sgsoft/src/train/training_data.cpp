@@ -2,6 +2,8 @@
 #include <pcl_sgsoft/eval/distance_cache.h>
 #include <pcl_sgsoft/mesh/surface_io.h>
 #include <pcl_sgsoft/mesh/surface_properties.h>
+#include <pcl_sgsoft/synth/augmentation.h>
+#include <pcl_sgsoft/train/input_cache.h>
 #include <pcl_sgsoft/train/training_data.h>
 
 #include <chrono>
@@ -9,6 +11,8 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <fstream>
+#include <random>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -17,28 +21,48 @@ namespace pcl {
 namespace sgsoft {
 namespace {
 
-/** Inputs of a mesh file, from the cache when its bytes and the options are unchanged. */
-ShapeInputs
-cachedInputs (const std::string& mesh_path, const Surface& surface, const ShapeInputOptions& o,
-              const std::string& cache_dir)
+/** Variant \a k of a training shape: another triangulation, each vertex anchored to the
+ * original vertex it was traced to. Kept as OFF + anchors in the cache (deterministic per
+ * shape, variant and options, so a rerun reuses it). */
+std::string
+cachedVariant (const std::string& mesh_path, const Surface& surface, int k, const RegisteredSetOptions& o,
+               std::vector<int>& original_vertex)
 {
-  if (cache_dir.empty ())
-    return computeShapeInputs (surface, o);
   std::uint64_t key = hashFile (mesh_path);
-  for (char c : std::string ("inputs-v1") + std::to_string (o.centres) + "," + std::to_string (o.group_size) + "," +
-                    std::to_string (o.ungroup_k) + "," + std::to_string (o.spectral.eigenpairs) + "," +
-                    std::to_string (inputChannels (o)))
+  for (char c : "variant-v1," + std::to_string (k) + "," + std::to_string (o.remesh_edge_min) + "," +
+                    std::to_string (o.remesh_edge_max) + "," + std::to_string (o.decimate_keep_min) + "," +
+                    std::to_string (o.decimate_keep_max))
     key = (key ^ static_cast<unsigned char> (c)) * 1099511628211ull;
   std::ostringstream name;
-  name << fs::path (mesh_path).stem ().string () << '-' << std::hex << key << ".sgi";
-  const fs::path file = fs::path (cache_dir) / "inputs" / name.str ();
-  if (fs::exists (file))
-    return loadShapeInputs (file.string ());
-  fs::create_directories (file.parent_path ());
-  ShapeInputs in = computeShapeInputs (surface, o);
-  saveShapeInputs (file.string () + ".part", in);
-  fs::rename (file.string () + ".part", file);
-  return in;
+  name << fs::path (mesh_path).stem ().string () << "-v" << k << '-' << std::hex << key;
+  const fs::path base = fs::path (o.cache_dir.empty () ? fs::temp_directory_path ().string () : o.cache_dir) / "variants" / name.str ();
+  const std::string off = base.string () + ".off", anchors = base.string () + ".anchors";
+  original_vertex.clear ();
+  if (fs::exists (off) && fs::exists (anchors))
+  {
+    std::ifstream in (anchors);
+    for (int a; in >> a;)
+      original_vertex.push_back (a);
+    return off;
+  }
+  fs::create_directories (base.parent_path ());
+  std::mt19937_64 rng (key);
+  std::uniform_real_distribution<double> u (0.0, 1.0);
+  const AnchoredSurface start = anchorToItself (surface);
+  const AnchoredSurface v =
+      k % 2 == 0 ? remeshIsotropic (start, o.remesh_edge_min + (o.remesh_edge_max - o.remesh_edge_min) * u (rng))
+                 : decimate (start, static_cast<int> (surface.numVertices () *
+                                                      (o.decimate_keep_min + (o.decimate_keep_max - o.decimate_keep_min) * u (rng))));
+  saveOff (off + ".part", v.surface);
+  {
+    std::ofstream out (anchors + ".part");
+    for (int a : v.anchors)
+      out << a << "\n";
+  }
+  fs::rename (off + ".part", off);
+  fs::rename (anchors + ".part", anchors);
+  original_vertex = v.anchors;
+  return off;
 }
 
 const BenchmarkShape&
@@ -85,7 +109,7 @@ loadRegisteredSet (const RegisteredSetOptions& o, const ShapeInputOptions& input
   tmpl.symmetry = symmetryFromGroundTruth (*tmpl.geodesics, gt, sym_gt);
   tmpl.parts = symmetricGeodesicParts (*tmpl.geodesics, tmpl.symmetry, o.parts, o.midline_radius * tmpl.sqrt_area);
   tmpl.field = buildCorrespondenceField (tmpl.surface, *tmpl.geodesics, tmpl.parts.labels, o.field);
-  tmpl.inputs = cachedInputs (t.mesh_path, tmpl.surface, input_options, o.cache_dir);
+  tmpl.inputs = cachedShapeInputs (t.mesh_path, tmpl.surface, input_options, o.cache_dir);
 
   const auto anchorShapes = [&] (const std::vector<std::string>& names, std::vector<AnchoredShape>& out) {
     out.clear ();
@@ -95,14 +119,30 @@ loadRegisteredSet (const RegisteredSetOptions& o, const ShapeInputOptions& input
       AnchoredShape s;
       s.name = info.name;
       const Surface surface = loadSurface (info.mesh_path);
-      s.inputs = cachedInputs (info.mesh_path, surface, input_options, o.cache_dir);
+      s.inputs = cachedShapeInputs (info.mesh_path, surface, input_options, o.cache_dir);
       // Line k of both .vts files names corresponding vertices.
       const auto shape_gt = readVts (info.gt_path);
       s.anchor.assign (static_cast<std::size_t> (surface.numVertices ()), -1);
       for (std::size_t k = 0; k < shape_gt.size () && k < gt.size (); ++k)
         if (shape_gt[k] >= 0 && shape_gt[k] < surface.numVertices ())
           s.anchor[static_cast<std::size_t> (shape_gt[k])] = gt[k];
+      const std::vector<int> original_anchor = s.anchor;
       out.push_back (std::move (s));
+      for (int k = 0; &out == &shapes && k < o.remeshed_variants; ++k)
+      {
+        AnchoredShape v;
+        std::vector<int> original_vertex;
+        const std::string path = cachedVariant (info.mesh_path, surface, k, o, original_vertex);
+        const Surface variant = loadSurface (path);
+        if (static_cast<int> (original_vertex.size ()) != variant.numVertices ())
+          throw std::runtime_error (path + ": anchors file does not match the mesh (delete the cached variant)");
+        v.name = info.name + "-v" + std::to_string (k);
+        v.inputs = cachedShapeInputs (path, variant, input_options, o.cache_dir);
+        v.anchor.resize (original_vertex.size ());
+        for (std::size_t i = 0; i < original_vertex.size (); ++i)
+          v.anchor[i] = original_anchor[static_cast<std::size_t> (original_vertex[i])];
+        out.push_back (std::move (v));
+      }
       const double elapsed = std::chrono::duration<double> (std::chrono::steady_clock::now () - start).count ();
       std::cerr << "\r  shape inputs " << i + 1 << "/" << names.size () << "  (" << std::fixed << std::setprecision (0)
                 << elapsed << " s)" << std::defaultfloat << std::flush;

@@ -23,6 +23,15 @@ struct Laplacian
 Laplacian
 cotangentLaplacian (const Surface& surface);
 
+/** \brief The Laplacian of a bare point cloud: cotangent weights and areas of its local
+ * umbrella triangulation (see localTriangulation()), divided by the triangles' multiplicity. */
+Laplacian
+pointCloudLaplacian (const Surface& cloud);
+
+/** \brief cotangentLaplacian() for a mesh, pointCloudLaplacian() for a cloud. */
+Laplacian
+surfaceLaplacian (const Surface& surface);
+
 /** \brief The \a count smallest eigenpairs of L phi = lambda M phi, M-orthonormal. */
 struct Eigenpairs
 {

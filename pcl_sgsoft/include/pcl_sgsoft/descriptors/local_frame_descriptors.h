@@ -24,9 +24,16 @@ localFrameDescriptorSize (const LocalFrameOptions& options = LocalFrameOptions (
 
 constexpr int kLocalFrameValuesPerRadius = 12;
 
+/** \brief Consistently oriented normals of a bare point cloud: PCA normals of 16-point
+ * neighbourhoods, orientation carried over a minimum spanning tree of the neighbour graph
+ * (weights 1 - |n_i . n_j|) from the point farthest from the centroid, which faces outward. */
+Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>
+pointCloudNormals (const Surface& cloud);
+
 /** \brief Moments of each vertex's neighbourhood in its local frame (n, x, n x x).
  *
- * n is the vertex normal (mesh) or an outward-oriented PCA normal (cloud); x is
+ * n is the vertex normal (mesh) or pointCloudNormals() (cloud). Neighbours are weighted
+ * by their vertex area on a mesh (so the values do not depend on the sampling density); x is
  * the dominant tangent direction of the neighbourhood, its sign fixed by the
  * third moment along it; the third axis completes a right-handed frame. The
  * values are therefore invariant to rotation, translation and uniform scale,

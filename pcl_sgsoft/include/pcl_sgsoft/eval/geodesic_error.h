@@ -21,6 +21,12 @@ geodesicErrors (const DistanceMatrix& target_distances, double target_sqrt_area,
                 const std::vector<int>& source_gt, const std::vector<int>& target_gt);
 
 /** \brief Mean of \a values (0 for none). */
+/** \brief geodesicErrors() for one pair without an all-pairs matrix: geodesics on \a target
+ * (heat method, or graph geodesics for a cloud) from each distinct ground-truth target vertex only. */
+std::vector<double>
+geodesicErrorsOnSurface (const Surface& target, const std::vector<int>& map, const std::vector<int>& source_gt,
+                         const std::vector<int>& target_gt);
+
 double
 mean (const std::vector<double>& values);
 

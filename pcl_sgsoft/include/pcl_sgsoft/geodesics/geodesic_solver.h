@@ -57,7 +57,7 @@ protected:
 };
 
 /** \brief The natural solver for a surface: the heat method for meshes,
- * k-NN graph shortest paths for point clouds. */
+ * k-NN graph shortest paths for point clouds (pieces joined by their shortest gaps). */
 GeodesicSolver::Ptr
 makeGeodesicSolver (const Surface& surface);
 

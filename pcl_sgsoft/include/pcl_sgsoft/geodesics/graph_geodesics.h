@@ -19,12 +19,15 @@ namespace sgsoft {
  * connectivity: it overestimates by the zig-zag of graph paths (a few percent
  * for k around 10 on evenly sampled surfaces) and can short-cut between
  * surface sheets closer than the k-NN radius. A graph with several components
- * is rejected with SurfaceError (raise k, or clean the cloud).
+ * is rejected with SurfaceError (raise k, or clean the cloud) unless
+ * \a bridge_components is set: then each smaller piece is joined to the rest by
+ * its shortest gap, one edge at a time (a scan that falls apart at a cut or an
+ * occlusion keeps working; distances across a gap are straight-line).
  */
 class GraphGeodesics : public GeodesicSolver
 {
 public:
-  explicit GraphGeodesics (const Surface& surface, int k = 10);
+  explicit GraphGeodesics (const Surface& surface, int k = 10, bool bridge_components = false);
 
   int
   numVertices () const override
@@ -37,6 +40,10 @@ public:
   distancesFrom (const std::vector<int>& sources) const override;
 
 private:
+  /** Adds the shortest edge from every piece but the largest to the rest, until one piece is left. */
+  void
+  bridgeComponents (const Surface& surface);
+
   std::vector<std::vector<std::pair<int, double>>> adjacency_;
 };
 

@@ -26,6 +26,7 @@ struct NearestNeighbours
 {
   std::vector<int> index;   ///< best reference row for each query row
   std::vector<float> score; ///< squared L2 distance (Euclidean) or cosine similarity (Cosine)
+  std::vector<float> second_score; ///< the same for the runner-up (only when asked for), for ratio tests
 };
 
 /** \brief Exact (not approximate) nearest neighbours of every \a query row among the \a reference rows.
@@ -36,7 +37,7 @@ struct NearestNeighbours
  */
 NearestNeighbours
 exactNearestNeighbours (const DescriptorMatrix& query, const DescriptorMatrix& reference,
-                        DescriptorMetric metric, int block_rows = 1024);
+                        DescriptorMetric metric, int block_rows = 1024, bool with_second_best = false);
 
 } // namespace sgsoft
 } // namespace pcl

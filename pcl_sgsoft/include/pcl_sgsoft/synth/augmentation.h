@@ -63,6 +63,11 @@ cutGeodesicBall (const AnchoredSurface& in, double radius, std::mt19937_64& rng)
 AnchoredSurface
 resampleToPointCloud (const AnchoredSurface& in, int points, std::mt19937_64& rng);
 
+/** \brief The anchor each of \a points inherits from \a source: that of the nearest corner of
+ * the face its closest surface point lies on. */
+std::vector<int>
+traceAnchors (const AnchoredSurface& source, const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>& points);
+
 /** \brief For each vertex of \a out, the distance from it to the position of its anchor on
  * \a reference (whose vertex i is template vertex reference.anchors[i]), in units of
  * sqrt(area of reference). Used to check that tracing stays local. */

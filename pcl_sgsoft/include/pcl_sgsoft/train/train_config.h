@@ -5,6 +5,7 @@
 #pragma once
 
 #include <pcl_sgsoft/model/model_config.h>
+#include <pcl_sgsoft/train/synthetic_set.h>
 #include <pcl_sgsoft/train/training_data.h>
 
 #include <string>
@@ -27,7 +28,9 @@ struct TrainConfig
   int threads = 2;
   std::string output;          ///< final model file
   std::string checkpoint_dir;  ///< checkpoint.pt, latest.sgsoft, log
-  RegisteredSetOptions data;   ///< training shapes, template, field settings
+  RegisteredSetOptions data;   ///< training shapes, template, field settings (and the cache for both sources)
+  bool synthetic = false;      ///< data.source "makehuman": train on the synthetic set instead of a registered set
+  SyntheticSetOptions synthetic_set;
   std::vector<std::string> validation_shapes; ///< held-back training shapes, scored against the template
   ModelConfig model;
   int steps = 20000;

@@ -1,0 +1,138 @@
+#include "app_support.h"
+
+#include <pcl_sgsoft/eval/benchmark_dataset.h>
+#include <pcl_sgsoft/eval/geodesic_error.h>
+#include <pcl_sgsoft/eval/sgsoft_method.h>
+#include <pcl_sgsoft/mesh/surface_io.h>
+#include <pcl_sgsoft/registration/descriptor_matching.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace sgsoft_apps {
+
+using namespace pcl::sgsoft;
+
+std::string
+Arguments::get (const std::string& name, const std::string& fallback) const
+{
+  const auto it = options.find (name);
+  return it == options.end () || it->second.empty () ? fallback : it->second.front ();
+}
+
+Arguments
+parseArguments (int argc, char** argv, const std::map<std::string, int>& arity)
+{
+  Arguments a;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string token = argv[i];
+    if (token.size () > 1 && token[0] == '-' && token != "-")
+    {
+      const auto it = arity.find (token);
+      if (it == arity.end ())
+        throw std::invalid_argument ("unknown option " + token);
+      auto& values = a.options[token];
+      for (int k = 0; k < it->second; ++k)
+      {
+        if (i + 1 >= argc)
+          throw std::invalid_argument (token + " needs " + std::to_string (it->second) + " value(s)");
+        values.push_back (argv[++i]);
+      }
+    }
+    else
+      a.positional.push_back (token);
+  }
+  return a;
+}
+
+SGSoftModel::ConstPtr
+loadModelOrDefault (const std::string& path)
+{
+  return SGSoftModel::load (path.empty () ? defaultModelPath () : path);
+}
+
+namespace {
+double
+since (std::chrono::steady_clock::time_point t)
+{
+  return std::chrono::duration<double> (std::chrono::steady_clock::now () - t).count ();
+}
+} // namespace
+
+MatchedShapes
+matchFiles (const std::string& source_path, const std::string& target_path, const SGSoftModel& model)
+{
+  MatchedShapes m;
+  auto t = std::chrono::steady_clock::now ();
+  m.source = loadSurface (source_path);
+  m.target = loadSurface (target_path);
+  m.seconds_load = since (t);
+  t = std::chrono::steady_clock::now ();
+  const DescriptorMatrix ds = model.describe (m.source), dt = model.describe (m.target);
+  m.seconds_describe = since (t);
+  t = std::chrono::steady_clock::now ();
+  const auto forward = exactNearestNeighbours (ds, dt, DescriptorMetric::Cosine);
+  const auto backward = exactNearestNeighbours (dt, ds, DescriptorMetric::Cosine);
+  m.seconds_match = since (t);
+  m.source_to_target = forward.index;
+  m.similarity = forward.score;
+  m.target_to_source = backward.index;
+  return m;
+}
+
+std::vector<double>
+groundTruthErrors (const MatchedShapes& m, const std::string& source_vts, const std::string& target_vts)
+{
+  // Ground truth indexes the file's vertices; the loaded surfaces keep them all unless a
+  // repair rule removed some, so translate through original_index.
+  auto toLoaded = [] (const Surface& s, std::vector<int> gt, const std::string& path) {
+    std::vector<int> loaded_of_file;
+    for (std::size_t i = 0; i < s.original_index.size (); ++i)
+    {
+      const int f = s.original_index[i];
+      if (f >= static_cast<int> (loaded_of_file.size ()))
+        loaded_of_file.resize (static_cast<std::size_t> (f) + 1, -1);
+      loaded_of_file[static_cast<std::size_t> (f)] = static_cast<int> (i);
+    }
+    for (int& v : gt)
+    {
+      if (v < 0 || v >= static_cast<int> (loaded_of_file.size ()) || loaded_of_file[static_cast<std::size_t> (v)] < 0)
+        throw std::runtime_error (path + ": names vertex " + std::to_string (v + 1) + ", which the shape does not have");
+      v = loaded_of_file[static_cast<std::size_t> (v)];
+    }
+    return gt;
+  };
+  const auto sg = toLoaded (m.source, readVts (source_vts), source_vts);
+  const auto tg = toLoaded (m.target, readVts (target_vts), target_vts);
+  return geodesicErrorsOnSurface (m.target, m.source_to_target, sg, tg);
+}
+
+bool
+ensureDisplay (int argc, char** argv)
+{
+  const char* display = std::getenv ("DISPLAY");
+  if (display && *display)
+    return true;
+  if (std::getenv ("SGSOFT_NO_XVFB_REEXEC")) // already tried once
+    return false;
+  setenv ("SGSOFT_NO_XVFB_REEXEC", "1", 1);
+  std::vector<char*> args;
+  static char xvfb[] = "xvfb-run", auto_flag[] = "-a";
+  args.push_back (xvfb);
+  args.push_back (auto_flag);
+  // This very executable, whatever argv[0] says (it may have come through PATH).
+  static char self[4096];
+  const ssize_t n = readlink ("/proc/self/exe", self, sizeof self - 1);
+  self[n > 0 ? n : 0] = '\0';
+  args.push_back (n > 0 ? self : argv[0]);
+  for (int i = 1; i < argc; ++i)
+    args.push_back (argv[i]);
+  args.push_back (nullptr);
+  execvp ("xvfb-run", args.data ());
+  return false; // exec failed: xvfb-run is not installed
+}
+
+} // namespace sgsoft_apps

@@ -1,0 +1,158 @@
+// sgsoft_view SRC TGT [--model FILE | --map FILE] [--gt SRC.vts TGT.vts] [--lines N]
+//             [--screenshot OUT.png] [--size W H]
+// Shows the source (coloured by position) next to the target coloured through the
+// correspondence, lines for N sampled correspondences, and with --gt a third copy of the
+// source coloured by geodesic error (blue 0 .. red >= 0.2 sqrt(area)). Without
+// --screenshot it opens a window; with it, it renders headless (under xvfb-run when there
+// is no display: the program re-runs itself under xvfb-run -a).
+#include "app_support.h"
+
+#include <pcl_sgsoft/eval/evaluation.h>
+#include <pcl_sgsoft/eval/geodesic_error.h>
+#include <pcl_sgsoft/mesh/surface_io.h>
+#include <pcl_sgsoft/registration/descriptor_matching.h>
+#include <pcl_sgsoft/vis/shape_scene.h>
+
+#include <pcl/console/print.h>
+
+#include <algorithm>
+#include <iostream>
+
+using namespace pcl::sgsoft;
+
+namespace {
+
+/** Largest extent of a shape along x, for placing shapes side by side. */
+double
+width (const Surface& s)
+{
+  return s.numVertices () ? s.vertices.col (0).maxCoeff () - s.vertices.col (0).minCoeff () : 0.0;
+}
+
+/** Centres and scales a shape to unit height (so shapes of different units sit together). */
+void
+normalise (Surface& s)
+{
+  const Eigen::RowVector3d lo = s.vertices.colwise ().minCoeff (), hi = s.vertices.colwise ().maxCoeff ();
+  s.vertices.rowwise () -= 0.5 * (lo + hi);
+  s.vertices /= std::max (1e-12, (hi - lo).maxCoeff ());
+}
+
+} // namespace
+
+int
+main (int argc, char** argv)
+{
+  pcl::console::setVerbosityLevel (pcl::console::L_ERROR);
+  const char* usage = "usage: sgsoft_view SRC TGT [--model FILE | --map FILE] [--gt SRC.vts TGT.vts] [--lines N]\n"
+                      "                   [--screenshot OUT.png] [--size W H]\n";
+  try
+  {
+    const auto args = sgsoft_apps::parseArguments (argc, argv,
+                                                   {{"--model", 1}, {"--map", 1}, {"--gt", 2}, {"--lines", 1},
+                                                    {"--screenshot", 1}, {"--size", 2}, {"--help", 0}});
+    if (args.has ("--help"))
+    {
+      std::cout << usage;
+      return 0;
+    }
+    if (args.positional.size () != 2 || (args.has ("--map") && args.has ("--model")))
+    {
+      std::cerr << usage;
+      return 2;
+    }
+    if (!sgsoft_apps::ensureDisplay (argc, argv))
+      throw std::runtime_error ("no X display and no xvfb-run: install xvfb (scripts/install-deps.sh) or set DISPLAY");
+
+    sgsoft_apps::MatchedShapes m;
+    if (args.has ("--map"))
+    {
+      m.source = loadSurface (args.positional[0]);
+      m.target = loadSurface (args.positional[1]);
+      m.source_to_target = readMap (args.get ("--map"));
+      if (static_cast<int> (m.source_to_target.size ()) != m.source.numVertices ())
+        throw std::runtime_error (args.get ("--map") + ": " + std::to_string (m.source_to_target.size ()) +
+                                  " lines for a source with " + std::to_string (m.source.numVertices ()) + " vertices");
+      for (int t : m.source_to_target)
+        if (t < 0 || t >= m.target.numVertices ())
+          throw std::runtime_error (args.get ("--map") + ": target vertex " + std::to_string (t) + " out of range");
+      // Target colours need target -> source: the nearest source vertex mapped onto each target vertex's position.
+      DescriptorMatrix target_points = m.target.vertices.cast<float> ();
+      DescriptorMatrix mapped (m.source.numVertices (), 3);
+      for (int i = 0; i < m.source.numVertices (); ++i)
+        mapped.row (i) = m.target.vertices.row (m.source_to_target[static_cast<std::size_t> (i)]).cast<float> ();
+      m.target_to_source = exactNearestNeighbours (target_points, mapped, DescriptorMetric::Euclidean).index;
+    }
+    else
+      m = sgsoft_apps::matchFiles (args.positional[0], args.positional[1], *sgsoft_apps::loadModelOrDefault (args.get ("--model")));
+
+    std::vector<SceneShape> shapes (2);
+    shapes[0].surface = m.source;
+    shapes[1].surface = m.target;
+    normalise (shapes[0].surface);
+    normalise (shapes[1].surface);
+    shapes[0].colours = coordinateColours (shapes[0].surface);
+    shapes[1].colours.resize (m.target.numVertices (), 3);
+    for (int t = 0; t < m.target.numVertices (); ++t)
+      shapes[1].colours.row (t) = shapes[0].colours.row (m.target_to_source[static_cast<std::size_t> (t)]);
+    const double gap = 0.25;
+    shapes[1].offset.x () = 0.5 * width (shapes[0].surface) + 0.5 * width (shapes[1].surface) + gap;
+    if (args.has ("--gt"))
+    {
+      const auto& gt = args.options.at ("--gt");
+      const auto errors = sgsoft_apps::groundTruthErrors (m, gt[0], gt[1]);
+      std::cout << "mean geodesic error x100: " << 100.0 * mean (errors) << "\n";
+      // Per source vertex: the error of the ground-truth line that uses it; vertices outside
+      // the ground truth show the error of their nearest ground-truth vertex.
+      const auto source_gt = readVts (gt[0]);
+      DescriptorMatrix gt_points (static_cast<Eigen::Index> (source_gt.size ()), 3);
+      for (std::size_t k = 0; k < source_gt.size (); ++k)
+        gt_points.row (static_cast<Eigen::Index> (k)) = m.source.vertices.row (source_gt[k]).cast<float> ();
+      const auto nearest = exactNearestNeighbours (m.source.vertices.cast<float> (), gt_points, DescriptorMetric::Euclidean);
+      std::vector<double> per_vertex (static_cast<std::size_t> (m.source.numVertices ()));
+      for (std::size_t v = 0; v < per_vertex.size (); ++v)
+        per_vertex[v] = errors[static_cast<std::size_t> (nearest.index[v])];
+      SceneShape heat;
+      heat.surface = shapes[0].surface;
+      heat.colours = heatColours (per_vertex, 0.2);
+      heat.offset.x () = -(width (shapes[0].surface) + gap);
+      shapes.insert (shapes.begin (), heat);
+    }
+    std::vector<SceneLine> lines;
+    const int wanted = args.has ("--lines") ? std::stoi (args.get ("--lines")) : 40;
+    const SceneShape& src = shapes[shapes.size () - 2];
+    const SceneShape& tgt = shapes.back ();
+    for (int k = 0; k < wanted && m.source.numVertices () > 0; ++k)
+    {
+      const int s = static_cast<int> ((static_cast<long> (k) * 7919) % m.source.numVertices ()); // spread, deterministic
+      const int t = m.source_to_target[static_cast<std::size_t> (s)];
+      SceneLine l;
+      l.from = src.surface.vertices.row (s) + src.offset;
+      l.to = tgt.surface.vertices.row (t) + tgt.offset;
+      l.colour = src.colours.row (s);
+      lines.push_back (l);
+    }
+    SceneOptions o;
+    o.title = "sgsoft_view: " + args.positional[0] + " -> " + args.positional[1];
+    if (args.has ("--size"))
+    {
+      o.width = std::stoi (args.options.at ("--size")[0]);
+      o.height = std::stoi (args.options.at ("--size")[1]);
+    }
+    else
+      o.width = shapes.size () == 3 ? 1500 : 1000;
+    if (args.has ("--screenshot"))
+    {
+      renderScenePng (shapes, lines, o, args.get ("--screenshot"));
+      std::cout << "screenshot: " << args.get ("--screenshot") << "\n";
+    }
+    else
+      showScene (shapes, lines, o);
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "sgsoft_view: " << e.what () << "\n";
+    return 1;
+  }
+  return 0;
+}

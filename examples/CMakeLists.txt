@@ -1,0 +1,10 @@
+# Examples of the PCL-facing API; each runs as a test on the shipped example shapes.
+set(SGSOFT_EXAMPLE_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
+foreach(example dense_correspondence rigid_registration label_transfer)
+  add_executable(example_${example} ${example}.cpp)
+  target_link_libraries(example_${example} PRIVATE pcl_sgsoft)
+  target_compile_definitions(example_${example} PRIVATE SGSOFT_EXAMPLE_DATA="${SGSOFT_EXAMPLE_DATA}")
+  if(SGSOFT_BUILD_TESTS)
+    add_test(NAME example_${example} COMMAND example_${example})
+  endif()
+endforeach()

@@ -1,0 +1,122 @@
+// Example (b): rigid scan matching with SGSoft features in an ordinary pcl::registration pipeline.
+//
+// The source is a bare point cloud (no faces: graph geodesics, point-cloud Laplacian). The
+// target is a copy of it with 30% cut away by a random plane, moved by a random rotation and
+// translation, with Gaussian noise of 0.5% of the bounding-box diagonal on every point.
+//   SGSoftFeatureEstimation -> CorrespondenceEstimationSGSoft (scan -> full cloud)
+//   -> CorrespondenceRejectorSampleConsensus -> TransformationEstimationSVD
+// Prints the rotation error in degrees; exits 1 above 2 degrees.
+//
+// Usage: example_rigid_registration [CLOUD_OR_MESH] [SEED]
+#include <pcl_sgsoft/features/sgsoft_feature.h>
+#include <pcl_sgsoft/mesh/pcl_conversions.h>
+#include <pcl_sgsoft/mesh/surface_io.h>
+#include <pcl_sgsoft/registration/correspondence_estimation_sgsoft.h>
+
+#include <pcl/common/common.h>
+#include <pcl/common/transforms.h>
+#include <pcl/registration/correspondence_rejection_sample_consensus.h>
+#include <pcl/registration/transformation_estimation_svd.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <random>
+
+using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+using Features = pcl::PointCloud<pcl::SGSoftSignature64>;
+
+int
+main (int argc, char** argv)
+{
+  const std::string path = argc > 1 ? argv[1] : std::string (SGSOFT_EXAMPLE_DATA) + "/human_b.off";
+  std::mt19937_64 rng (argc > 2 ? std::stoull (argv[2]) : 7);
+  try
+  {
+    auto source = pcl::sgsoft::toPointCloud (pcl::sgsoft::loadSurface (path)); // points only
+    Eigen::Vector4f lo, hi;
+    pcl::getMinMax3D (*source, lo, hi);
+    const float diagonal = (hi - lo).head<3> ().norm ();
+
+    // The "scan": keep the 70% of points below a random plane, then move it and add noise.
+    std::normal_distribution<float> gauss (0.0f, 1.0f);
+    const Eigen::Vector3f cut = Eigen::Vector3f (gauss (rng), gauss (rng), gauss (rng)).normalized ();
+    std::vector<float> height;
+    for (const auto& p : *source)
+      height.push_back (cut.dot (p.getVector3fMap ()));
+    std::vector<float> sorted = height;
+    std::nth_element (sorted.begin (), sorted.begin () + static_cast<long> (0.7 * sorted.size ()), sorted.end ());
+    const float keep_below = sorted[static_cast<std::size_t> (0.7 * sorted.size ())];
+    auto partial = pcl::make_shared<Cloud> ();
+    for (std::size_t i = 0; i < source->size (); ++i)
+      if (height[i] < keep_below)
+        partial->push_back ((*source)[i]);
+    const Eigen::Quaternionf q = Eigen::Quaternionf (gauss (rng), gauss (rng), gauss (rng), gauss (rng)).normalized ();
+    Eigen::Affine3f truth = Eigen::Affine3f::Identity ();
+    truth.linear () = q.toRotationMatrix ();
+    truth.translation () = Eigen::Vector3f (gauss (rng), gauss (rng), gauss (rng)) * diagonal;
+    auto target = pcl::make_shared<Cloud> ();
+    pcl::transformPointCloud (*partial, *target, truth);
+    const float sigma = 0.005f * diagonal;
+    for (auto& p : *target)
+      p.getVector3fMap () += sigma * Eigen::Vector3f (gauss (rng), gauss (rng), gauss (rng));
+    std::cout << "source " << source->size () << " points, target " << target->size () << " points (70%, noise "
+              << sigma << " = 0.5% of the diagonal)\n";
+
+    // SGSoft descriptors of both clouds (no polygons: point-cloud mode).
+    pcl::SGSoftFeatureEstimation<pcl::PointXYZ> estimator;
+    auto source_features = pcl::make_shared<Features> (), target_features = pcl::make_shared<Features> ();
+    estimator.setInputCloud (source);
+    estimator.compute (*source_features);
+    estimator.setInputCloud (target);
+    estimator.compute (*target_features);
+
+    // Every scan point has a true partner in the full cloud (not the other way round), so each
+    // scan point is matched to its most similar source point; RANSAC then keeps the consistent ones.
+    pcl::registration::CorrespondenceEstimationSGSoft<pcl::PointXYZ, pcl::PointXYZ> matcher;
+    matcher.setInputSource (target);
+    matcher.setInputTarget (source);
+    matcher.setSourceFeatures (target_features);
+    matcher.setTargetFeatures (source_features);
+    pcl::Correspondences scan_to_source;
+    matcher.determineCorrespondences (scan_to_source);
+    auto candidates = pcl::make_shared<pcl::Correspondences> ();
+    for (const auto& c : scan_to_source) // as source -> target pairs for the rejector and SVD
+      candidates->emplace_back (c.index_match, c.index_query, c.distance);
+
+    // How many candidates are right (for the printout only: the pipeline never sees the truth).
+    std::size_t right = 0;
+    for (const auto& c : *candidates)
+      right += (truth * (*source)[static_cast<std::size_t> (c.index_query)].getVector3fMap () -
+                (*target)[static_cast<std::size_t> (c.index_match)].getVector3fMap ())
+                   .norm () < 0.02f * diagonal;
+    std::cout << right << " of " << candidates->size () << " candidate pairs are within 2% of the diagonal of the truth\n";
+
+    pcl::registration::CorrespondenceRejectorSampleConsensus<pcl::PointXYZ> ransac;
+    ransac.setInputSource (source);
+    ransac.setInputTarget (target);
+    ransac.setInlierThreshold (0.01 * diagonal);
+    ransac.setMaximumIterations (50000);
+    ransac.setRefineModel (true);
+    ransac.setInputCorrespondences (candidates);
+    pcl::Correspondences inliers;
+    ransac.getCorrespondences (inliers);
+
+    Eigen::Matrix4f estimate = Eigen::Matrix4f::Identity ();
+    pcl::registration::TransformationEstimationSVD<pcl::PointXYZ, pcl::PointXYZ> svd;
+    svd.estimateRigidTransformation (*source, *target, inliers, estimate);
+
+    const Eigen::Matrix3f residual = estimate.topLeftCorner<3, 3> ().transpose () * truth.linear ();
+    const double degrees = Eigen::AngleAxisf (residual).angle () * 180.0 / 3.14159265358979323846;
+    std::cout << candidates->size () << " correspondences, " << inliers.size ()
+              << " RANSAC inliers; rotation error " << degrees << " degrees\n";
+    return inliers.size () >= 3 && degrees <= 2.0 ? 0 : 1;
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "example_rigid_registration: " << e.what () << "\n";
+    return 1;
+  }
+}

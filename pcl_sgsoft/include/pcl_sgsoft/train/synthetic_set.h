@@ -1,0 +1,57 @@
+/**
+ * \file synthetic_set.h
+ * \brief The synthetic training set: random MakeHuman bodies in topological variants, each
+ * vertex anchored to the MakeHuman template (the paper's zero-shot protocol, with MakeHuman
+ * standing in for SMPL).
+ */
+#pragma once
+
+#include <pcl_sgsoft/train/training_data.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace pcl {
+namespace sgsoft {
+
+struct SyntheticSetOptions
+{
+  std::string makehuman_dir; ///< the MakeHuman data folder
+  std::string directory;     ///< where the template and the shapes are written (resumable)
+  int bodies = 200;          ///< random base shapes (shape and pose)
+  int variants = 10;         ///< topological variants of each body (see variantKind())
+  int validation_bodies = 0; ///< further bodies, generated the same way, held back for validation
+  int template_vertices = 5000;
+  std::uint64_t seed = 1;
+};
+
+/** \brief What variant \a k of a body is. Variants cycle through ten kinds: isotropic
+ * remeshing, decimation, a noisy point cloud, remeshing with a plane cut and jitter,
+ * decimation with jitter, a noisy partial point cloud, a geodesic-ball cut, a coarse
+ * remeshing, remeshing then decimation (uneven triangles), rotation with anisotropic scaling. */
+std::string
+variantKind (int k);
+
+/** \brief One file of the set: a mesh (or cloud) and one template vertex per line. */
+struct SyntheticShapeFile
+{
+  std::string name, mesh_path, anchors_path;
+  bool validation = false;
+};
+
+/** \brief Builds (or completes) the set on disk: template files, then every body and variant.
+ * Reruns skip what exists, so a killed build resumes. When \a input_options is given the
+ * per-shape network inputs are cached too (in \a cache_dir). Progress goes to stderr. */
+std::vector<SyntheticShapeFile>
+buildSyntheticSet (const SyntheticSetOptions& options, const ShapeInputOptions* input_options = nullptr,
+                   const std::string& cache_dir = "");
+
+/** \brief The template and anchored shapes of a synthetic set for the trainer (built first if needed). */
+void
+loadSyntheticSet (const SyntheticSetOptions& options, const ShapeInputOptions& input_options,
+                  const RegisteredSetOptions& common, TrainingTemplate& tmpl, std::vector<AnchoredShape>& shapes,
+                  std::vector<AnchoredShape>* validation);
+
+} // namespace sgsoft
+} // namespace pcl

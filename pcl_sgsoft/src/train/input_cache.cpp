@@ -1,0 +1,38 @@
+#include <pcl_sgsoft/eval/distance_cache.h>
+#include <pcl_sgsoft/train/input_cache.h>
+
+#include <filesystem>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace pcl {
+namespace sgsoft {
+
+ShapeInputs
+cachedShapeInputs (const std::string& mesh_path, const Surface& surface, const ShapeInputOptions& o,
+              const std::string& cache_dir)
+{
+  if (cache_dir.empty ())
+    return computeShapeInputs (surface, o);
+  std::uint64_t key = hashFile (mesh_path);
+  for (char c : std::string ("inputs-v2") + std::to_string (o.centres) + "," + std::to_string (o.group_size) + "," +
+                    std::to_string (o.ungroup_k) + "," + std::to_string (o.spectral.eigenpairs) + "," +
+                    std::to_string (inputChannels (o)) +
+                    // Clouds: Voronoi-fan Laplacian and propagated normals (older cached clouds are stale).
+                    (surface.isPointCloud () ? ",cloud-v2" : ""))
+    key = (key ^ static_cast<unsigned char> (c)) * 1099511628211ull;
+  std::ostringstream name;
+  name << fs::path (mesh_path).stem ().string () << '-' << std::hex << key << ".sgi";
+  const fs::path file = fs::path (cache_dir) / "inputs" / name.str ();
+  if (fs::exists (file))
+    return loadShapeInputs (file.string ());
+  fs::create_directories (file.parent_path ());
+  ShapeInputs in = computeShapeInputs (surface, o);
+  saveShapeInputs (file.string () + ".part", in);
+  fs::rename (file.string () + ".part", file);
+  return in;
+}
+
+} // namespace sgsoft
+} // namespace pcl

@@ -1,0 +1,203 @@
+#include <pcl_sgsoft/train/synthetic_set.h>
+
+#include <pcl_sgsoft/eval/distance_cache.h>
+#include <pcl_sgsoft/mesh/surface_io.h>
+#include <pcl_sgsoft/mesh/surface_properties.h>
+#include <pcl_sgsoft/synth/augmentation.h>
+#include <pcl_sgsoft/synth/human_template.h>
+#include <pcl_sgsoft/train/input_cache.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <random>
+
+namespace fs = std::filesystem;
+
+namespace pcl {
+namespace sgsoft {
+namespace {
+
+constexpr int kVariantKinds = 10;
+
+/** Isotropic Gaussian noise of \a sigma (absolute units) on every point, as a scanner adds. */
+AnchoredSurface
+withPointNoise (AnchoredSurface in, double sigma, std::mt19937_64& rng)
+{
+  std::normal_distribution<double> g (0.0, sigma);
+  for (int i = 0; i < in.surface.numVertices (); ++i)
+    in.surface.vertices.row (i) += Eigen::RowVector3d (g (rng), g (rng), g (rng));
+  return in;
+}
+
+AnchoredSurface
+makeVariant (const AnchoredSurface& body, int k, std::mt19937_64& rng)
+{
+  std::uniform_real_distribution<double> u (0.0, 1.0);
+  const double scale = std::sqrt (totalArea (body.surface));
+  auto remeshed = [&] (double lo, double hi) { return remeshIsotropic (body, lo + (hi - lo) * u (rng)); };
+  auto decimated = [&] () { return decimate (body, static_cast<int> (4000 + 2500 * u (rng))); };
+  auto cloudOf = [&] (const AnchoredSurface& mesh) {
+    return withPointNoise (resampleToPointCloud (mesh, static_cast<int> (4000 + 2000 * u (rng)), rng),
+                           0.008 * u (rng) * scale, rng);
+  };
+  switch (k % kVariantKinds)
+  {
+  case 0: return remeshed (0.015, 0.02);
+  case 1: return decimated ();
+  case 2: return cloudOf (body);
+  case 3: return jitterVertices (cutByPlane (remeshed (0.015, 0.02), 0.6 + 0.3 * u (rng), rng), 0.006 * u (rng), rng);
+  case 4: return jitterVertices (decimated (), 0.006 * u (rng), rng);
+  case 5: return cloudOf (cutByPlane (body, 0.6 + 0.3 * u (rng), rng));
+  case 6: return cutGeodesicBall (remeshed (0.015, 0.02), 0.08 + 0.08 * u (rng), rng);
+  case 7: return remeshed (0.02, 0.025);
+  case 8: return decimate (remeshed (0.011, 0.013), static_cast<int> (3500 + 2500 * u (rng)));
+  default: return rotateAndScale (remeshed (0.015, 0.02), 0.1, rng);
+  }
+}
+
+void
+writeAnchors (const std::string& path, const std::vector<int>& anchors)
+{
+  std::ofstream out (path + ".part");
+  for (int a : anchors)
+    out << a << "\n";
+  out.close ();
+  fs::rename (path + ".part", path);
+}
+
+std::vector<int>
+readAnchors (const std::string& path)
+{
+  std::ifstream in (path);
+  if (!in)
+    throw std::runtime_error (path + ": cannot open anchors");
+  std::vector<int> a;
+  for (int v; in >> v;)
+    a.push_back (v);
+  return a;
+}
+
+} // namespace
+
+std::string
+variantKind (int k)
+{
+  static const char* kinds[kVariantKinds] = {
+      "isotropic remeshing", "decimation", "noisy point cloud", "remeshing + plane cut + jitter", "decimation + jitter",
+      "noisy partial point cloud (plane cut)", "remeshing + geodesic-ball cut", "coarse remeshing",
+      "fine remeshing + decimation", "remeshing + rotation and anisotropic scaling"};
+  return kinds[k % kVariantKinds];
+}
+
+std::vector<SyntheticShapeFile>
+buildSyntheticSet (const SyntheticSetOptions& o, const ShapeInputOptions* input_options, const std::string& cache_dir)
+{
+  const fs::path dir (o.directory);
+  fs::create_directories (dir / "shapes");
+  auto assets = std::make_shared<const MakeHumanAssets> (o.makehuman_dir);
+  const HumanGenerator generator (assets);
+  if (!fs::exists (dir / "template.lookup"))
+  {
+    std::cerr << "template: MakeHuman rest body decimated to " << o.template_vertices << " vertices ...\n";
+    saveHumanTemplate (dir.string (), buildHumanTemplate (generator, o.template_vertices));
+  }
+  const HumanTemplate tmpl = loadHumanTemplate (dir.string ());
+
+  std::vector<SyntheticShapeFile> files;
+  const int total_bodies = o.bodies + o.validation_bodies;
+  const auto start = std::chrono::steady_clock::now ();
+  int made = 0;
+  for (int b = 0; b < total_bodies; ++b)
+  {
+    // Each body has its own seed, so any body can be (re)built without the others.
+    std::mt19937_64 rng (o.seed * 1000003ull + static_cast<std::uint64_t> (b));
+    const HumanShape shape = HumanGenerator::randomShape (rng);
+    const HumanPose pose = HumanGenerator::randomPose (rng);
+    bool have_body = false;
+    AnchoredSurface body;
+    for (int k = 0; k < o.variants; ++k)
+    {
+      char name[64];
+      std::snprintf (name, sizeof name, "body%04d_v%02d", b, k);
+      const bool cloud = k % kVariantKinds == 2 || k % kVariantKinds == 5;
+      SyntheticShapeFile f;
+      f.name = name;
+      f.mesh_path = (dir / "shapes" / (std::string (name) + (cloud ? ".ply" : ".off"))).string ();
+      f.anchors_path = (dir / "shapes" / (std::string (name) + ".anchors")).string ();
+      f.validation = b >= o.bodies;
+      if (!fs::exists (f.anchors_path))
+      {
+        if (!have_body)
+        {
+          body = anchorToItself (generator.generate (shape, pose));
+          have_body = true;
+        }
+        std::mt19937_64 variant_rng (rng () ^ static_cast<std::uint64_t> (k) * 0x9e3779b97f4a7c15ull);
+        AnchoredSurface v = makeVariant (body, k, variant_rng);
+        for (int& a : v.anchors) // body vertex -> template vertex
+          a = tmpl.template_of_body[static_cast<std::size_t> (a)];
+        if (cloud)
+          savePly (f.mesh_path, v.surface);
+        else
+          saveOff (f.mesh_path, v.surface);
+        writeAnchors (f.anchors_path, v.anchors);
+        ++made;
+      }
+      if (input_options)
+        cachedShapeInputs (f.mesh_path, loadSurface (f.mesh_path), *input_options, cache_dir);
+      files.push_back (f);
+    }
+    const double elapsed = std::chrono::duration<double> (std::chrono::steady_clock::now () - start).count ();
+    const double eta = elapsed / (b + 1) * (total_bodies - b - 1);
+    std::cerr << "\r  synthetic set: body " << b + 1 << "/" << total_bodies << " (" << files.size () << " shapes, "
+              << made << " new)  " << std::fixed << std::setprecision (0) << elapsed << " s, ETA " << eta << " s   "
+              << std::defaultfloat << std::flush;
+  }
+  std::cerr << "\n";
+  return files;
+}
+
+void
+loadSyntheticSet (const SyntheticSetOptions& o, const ShapeInputOptions& input_options, const RegisteredSetOptions& common,
+                  TrainingTemplate& t, std::vector<AnchoredShape>& shapes, std::vector<AnchoredShape>* validation)
+{
+  const auto files = buildSyntheticSet (o, &input_options, common.cache_dir);
+  const HumanTemplate h = loadHumanTemplate (o.directory);
+  const std::string template_path = (fs::path (o.directory) / "template.off").string ();
+  t.name = "MakeHuman template";
+  t.surface = loadSurface (template_path);
+  if (t.surface.numVertices () != static_cast<int> (h.body_vertex.size ()))
+    throw std::runtime_error (template_path + ": the loader changed the template's vertices; rebuild the set");
+  std::cerr << "template: all-pairs geodesics, field ...\n";
+  t.geodesics = GeodesicDistanceCache (common.cache_dir).allPairs (template_path, t.surface);
+  t.sqrt_area = std::sqrt (totalArea (t.surface));
+  t.symmetry = h.symmetry;
+  t.parts = h.parts;
+  t.field = buildCorrespondenceField (t.surface, *t.geodesics, t.parts.labels, common.field);
+  t.inputs = cachedShapeInputs (template_path, t.surface, input_options, common.cache_dir);
+  shapes.clear ();
+  if (validation)
+    validation->clear ();
+  for (const auto& f : files)
+  {
+    if (f.validation && !validation)
+      continue;
+    AnchoredShape s;
+    s.name = f.name;
+    const Surface surface = loadSurface (f.mesh_path);
+    s.inputs = cachedShapeInputs (f.mesh_path, surface, input_options, common.cache_dir);
+    s.anchor = readAnchors (f.anchors_path);
+    if (static_cast<int> (s.anchor.size ()) != surface.numVertices ())
+      throw std::runtime_error (f.anchors_path + ": " + std::to_string (s.anchor.size ()) + " anchors for " +
+                                std::to_string (surface.numVertices ()) + " vertices (delete the shape to rebuild it)");
+    (f.validation ? *validation : shapes).push_back (std::move (s));
+  }
+}
+
+} // namespace sgsoft
+} // namespace pcl

@@ -1,0 +1,209 @@
+// The MakeHuman generator, its template (parts, symmetry) and the anchored augmentations.
+#include "support/test_shapes.h"
+
+#include <pcl_sgsoft/mesh/surface_io.h>
+#include <pcl_sgsoft/mesh/surface_properties.h>
+#include <pcl_sgsoft/mesh/surface_validation.h>
+#include <pcl_sgsoft/synth/augmentation.h>
+#include <pcl_sgsoft/synth/human_template.h>
+#include <pcl_sgsoft/train/synthetic_set.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numeric>
+#include <set>
+
+using namespace pcl::sgsoft;
+
+namespace {
+
+std::shared_ptr<const MakeHumanAssets>
+assets ()
+{
+  static auto a = std::make_shared<const MakeHumanAssets> (SGSOFT_TEST_MAKEHUMAN_DIR);
+  return a;
+}
+
+/** Every undirected edge is used by exactly two faces, in opposite directions. */
+bool
+closedAndManifold (const Surface& s)
+{
+  std::map<std::pair<int, int>, int> directed;
+  for (int f = 0; f < s.numFaces (); ++f)
+    for (int k = 0; k < 3; ++k)
+      ++directed[{s.faces (f, k), s.faces (f, (k + 1) % 3)}];
+  for (const auto& [edge, count] : directed)
+  {
+    const auto back = directed.find ({edge.second, edge.first});
+    if (count != 1 || back == directed.end () || back->second != 1)
+      return false;
+  }
+  return true;
+}
+
+double
+maxOf (const std::vector<double>& v)
+{
+  return *std::max_element (v.begin (), v.end ());
+}
+
+} // namespace
+
+TEST (HumanGenerator, BodiesAreClosedManifoldAndSeedReproducible)
+{
+  const HumanGenerator generator (assets ());
+  std::mt19937_64 a (5), b (5), c (6);
+  const Surface first = generator.generate (HumanGenerator::randomShape (a), HumanGenerator::randomPose (a));
+  const Surface again = generator.generate (HumanGenerator::randomShape (b), HumanGenerator::randomPose (b));
+  const Surface other = generator.generate (HumanGenerator::randomShape (c), HumanGenerator::randomPose (c));
+  EXPECT_EQ (first.numVertices (), MakeHumanAssets::kBodyVertices);
+  EXPECT_TRUE (closedAndManifold (first));
+  Surface checked = first;
+  const auto report = validateSurface (checked);
+  EXPECT_EQ (report.degenerate_faces_dropped + report.duplicate_faces_dropped + report.non_manifold_faces_dropped, 0);
+  EXPECT_EQ (report.isolated_vertices_kept, 0);
+  EXPECT_EQ ((first.vertices - again.vertices).cwiseAbs ().maxCoeff (), 0.0) << "same seed, same body";
+  EXPECT_GT ((first.vertices - other.vertices).cwiseAbs ().maxCoeff (), 0.1) << "another seed, another body";
+  // Plausible size: MakeHuman units are decimetres, adults are 14-20 dm tall at rest.
+  const Surface rest = generator.generate (HumanShape ());
+  const double height = rest.vertices.col (1).maxCoeff () - rest.vertices.col (1).minCoeff ();
+  EXPECT_GT (height, 14.0);
+  EXPECT_LT (height, 20.0);
+}
+
+TEST (HumanGenerator, ShapeSlidersChangeTheBody)
+{
+  const HumanGenerator generator (assets ());
+  HumanShape tall, short_one, heavy;
+  tall.height = 1.0;
+  short_one.height = 0.0;
+  heavy.weight = 1.0;
+  auto heightOf = [&] (const HumanShape& s) {
+    const Surface b = generator.generate (s);
+    return b.vertices.col (1).maxCoeff () - b.vertices.col (1).minCoeff ();
+  };
+  EXPECT_GT (heightOf (tall), heightOf (short_one) * 1.05);
+  EXPECT_GT (totalArea (generator.generate (heavy)), totalArea (generator.generate (HumanShape ())) * 1.03);
+}
+
+TEST (HumanTemplate, SymmetryIsAnInvolutionThatSwapsLeftAndRightParts)
+{
+  const HumanGenerator generator (assets ());
+  const Surface rest = generator.generate (HumanShape ());
+  const auto symmetry = mirrorSymmetry (rest);
+  EXPECT_GE (involutionRate (symmetry), 0.99);
+  const auto parts = skinningPartLabels (*assets ());
+  const auto& scheme = bodyPartScheme ();
+  ASSERT_EQ (scheme.names.size (), 16u);
+  std::size_t swapped = 0, lateral = 0;
+  for (std::size_t v = 0; v < symmetry.size (); ++v)
+  {
+    const int p = parts[v];
+    if (scheme.mirror[static_cast<std::size_t> (p)] == p)
+      continue;
+    ++lateral;
+    swapped += parts[static_cast<std::size_t> (symmetry[v])] == scheme.mirror[static_cast<std::size_t> (p)];
+  }
+  EXPECT_GT (lateral, 3000u);
+  EXPECT_GE (static_cast<double> (swapped) / lateral, 0.99);
+  // Left parts lie on the body's left (+x).
+  for (std::size_t v = 0; v < parts.size (); ++v)
+    if (scheme.names[static_cast<std::size_t> (parts[v])] == "thigh.L")
+      EXPECT_GT (rest.vertices (static_cast<Eigen::Index> (v), 0), 0.0);
+}
+
+TEST (HumanTemplate, DecimatedTemplateKeepsPartsAndSymmetryAndRoundTrips)
+{
+  const HumanGenerator generator (assets ());
+  const HumanTemplate t = buildHumanTemplate (generator, 2000);
+  EXPECT_NEAR (t.surface.numVertices (), 2000, 50);
+  EXPECT_GE (involutionRate (t.symmetry), 0.9);
+  std::set<int> used (t.parts.labels.begin (), t.parts.labels.end ());
+  EXPECT_EQ (used.size (), 16u) << "every body part has template vertices";
+  const std::string dir = sgsoft_test::freshDirectory ("human_template");
+  saveHumanTemplate (dir, t);
+  const HumanTemplate back = loadHumanTemplate (dir);
+  EXPECT_EQ (back.parts.labels, t.parts.labels);
+  EXPECT_EQ (back.symmetry, t.symmetry);
+  EXPECT_EQ (back.template_of_body, t.template_of_body);
+  std::ofstream (dir + "/template.sym") << "1\n2\n";
+  EXPECT_THROW (loadHumanTemplate (dir), std::runtime_error);
+}
+
+TEST (Augmentation, TracedAnchorsStayCloseToTheirVertices)
+{
+  const Surface shape = sgsoft_test::makeBumpyShape (3000);
+  const AnchoredSurface start = anchorToItself (shape);
+  std::mt19937_64 rng (3);
+  // Bound: a traced vertex lies on a face of the original, so it is at most about one
+  // (original) edge from its anchor; edges here are about 0.03 sqrt(area).
+  const double bound = 0.05;
+  const AnchoredSurface variants[] = {remeshIsotropic (start, 0.02), decimate (start, 1500), subdivideLoop (start),
+                                      resampleToPointCloud (start, 2000, rng)};
+  for (const auto& v : variants)
+  {
+    SCOPED_TRACE (v.surface.origin);
+    ASSERT_EQ (static_cast<int> (v.anchors.size ()), v.surface.numVertices ());
+    const auto d = anchorDisplacements (start, v);
+    EXPECT_LT (maxOf (d), bound);
+    EXPECT_LT (std::accumulate (d.begin (), d.end (), 0.0) / d.size (), 0.5 * bound);
+  }
+  EXPECT_NEAR (decimate (start, 1500).surface.numVertices (), 1500, 100);
+  EXPECT_GT (subdivideLoop (start).surface.numVertices (), 3 * shape.numVertices ());
+  EXPECT_TRUE (resampleToPointCloud (start, 2000, rng).surface.isPointCloud ());
+}
+
+TEST (Augmentation, CutsKeepOnePieceAndAnchorsAndRigidMotionsKeepAnchors)
+{
+  const Surface shape = sgsoft_test::makeBumpyShape (3000);
+  const AnchoredSurface start = anchorToItself (shape);
+  std::mt19937_64 rng (4);
+  const AnchoredSurface cut = cutByPlane (start, 0.7, rng);
+  const double kept = totalArea (cut.surface) / totalArea (shape);
+  EXPECT_GT (kept, 0.6);
+  EXPECT_LT (kept, 0.8);
+  EXPECT_EQ (maxOf (anchorDisplacements (start, cut)), 0.0) << "cut vertices keep their own anchors";
+  const AnchoredSurface ball = cutGeodesicBall (start, 0.2, rng);
+  EXPECT_LT (ball.surface.numVertices (), shape.numVertices ());
+  Surface validated = ball.surface;
+  EXPECT_EQ (validateSurface (validated).components, 1);
+  const AnchoredSurface moved = rotateAndScale (start, 0.0, rng);
+  EXPECT_EQ (moved.anchors, start.anchors);
+  EXPECT_NEAR (totalArea (moved.surface), totalArea (shape), 1e-9 * totalArea (shape));
+  const AnchoredSurface jittered = jitterVertices (start, 0.001, rng);
+  EXPECT_LT (maxOf (anchorDisplacements (start, jittered)), 0.006);
+}
+
+TEST (SyntheticSet, BuildsResumablyWithAnchorsForEveryVertex)
+{
+  SyntheticSetOptions o;
+  o.makehuman_dir = SGSOFT_TEST_MAKEHUMAN_DIR;
+  o.directory = sgsoft_test::freshDirectory ("synthetic_set");
+  o.bodies = 1;
+  o.variants = 3; // remeshing, decimation, a noisy point cloud
+  o.template_vertices = 1500;
+  const auto files = buildSyntheticSet (o);
+  ASSERT_EQ (files.size (), 3u);
+  const HumanTemplate t = loadHumanTemplate (o.directory);
+  for (const auto& f : files)
+  {
+    SCOPED_TRACE (f.name);
+    const Surface s = loadSurface (f.mesh_path);
+    std::ifstream in (f.anchors_path);
+    std::vector<int> anchors;
+    for (int a; in >> a;)
+      anchors.push_back (a);
+    ASSERT_EQ (static_cast<int> (anchors.size ()), s.numVertices ());
+    for (int a : anchors)
+      ASSERT_TRUE (a >= 0 && a < t.surface.numVertices ());
+  }
+  EXPECT_TRUE (loadSurface (files[2].mesh_path).isPointCloud ());
+  const auto before = std::filesystem::last_write_time (files[0].mesh_path);
+  const auto again = buildSyntheticSet (o); // resumes: nothing to redo
+  EXPECT_EQ (again.size (), files.size ());
+  EXPECT_EQ (std::filesystem::last_write_time (files[0].mesh_path), before);
+}
