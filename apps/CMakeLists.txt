@@ -18,7 +18,7 @@ target_link_libraries(sgsoft_view PRIVATE sgsoft_app_support pcl_sgsoft_vis)
 install(TARGETS sgsoft_view RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 foreach(app sgsoft_synth)
   add_executable(${app} ${app}.cpp)
-  target_link_libraries(${app} PRIVATE pcl_sgsoft pcl_sgsoft_vis nlohmann_json::nlohmann_json)
+  target_link_libraries(${app} PRIVATE sgsoft_app_support pcl_sgsoft_vis nlohmann_json::nlohmann_json)
   target_compile_definitions(${app} PRIVATE SGSOFT_DEFAULT_MAKEHUMAN_DIR="${SGSOFT_DEFAULT_MAKEHUMAN_DIR}"
                                             SGSOFT_DEFAULT_CACHE_DIR="${SGSOFT_DEFAULT_CACHE_DIR}")
   install(TARGETS ${app} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

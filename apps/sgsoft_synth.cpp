@@ -13,6 +13,8 @@
 // the synthetic training set a makehuman-source training configuration names, with the
 // per-shape network inputs cached, exactly as sgsoft_train will read it.
 // --grid renders all bodies into one PNG (needs a display; run under xvfb-run -a).
+#include "app_support.h"
+
 #include <pcl_sgsoft/mesh/surface_io.h>
 #include <pcl_sgsoft/synth/augmentation.h>
 #include <pcl_sgsoft/synth/human_generator.h>
@@ -97,40 +99,23 @@ main (int argc, char** argv)
   double remesh = 0;
   try
   {
-    for (int i = 1; i < argc; ++i)
+    const auto args = sgsoft_apps::parseArguments (
+        argc, argv, {{"--out", 1}, {"--makehuman", 1}, {"--count", 1}, {"--seed", 1}, {"--rest", 0}, {"--remesh", 1},
+                     {"--grid", 1}, {"--vts", 0}, {"--columns", 1}, {"--help", 0}});
+    if (args.has ("--help") || !args.positional.empty ())
     {
-      const std::string a = argv[i];
-      auto value = [&] () -> std::string {
-        if (i + 1 >= argc)
-          throw std::invalid_argument (a + " needs a value");
-        return argv[++i];
-      };
-      if (a == "--out")
-        out = value ();
-      else if (a == "--makehuman")
-        makehuman = value ();
-      else if (a == "--count")
-        count = std::stoi (value ());
-      else if (a == "--seed")
-        seed = std::stoull (value ());
-      else if (a == "--rest")
-        rest = true;
-      else if (a == "--remesh")
-        remesh = std::stod (value ());
-      else if (a == "--grid")
-        grid = value ();
-      else if (a == "--vts")
-        vts = true;
-      else if (a == "--columns")
-        columns = std::stoi (value ());
-      else if (a == "--help" || a == "-h")
-      {
-        usage ();
-        return 0;
-      }
-      else
-        throw std::invalid_argument ("unknown argument " + a);
+      usage ();
+      return args.has ("--help") ? 0 : 2;
     }
+    out = args.get ("--out");
+    makehuman = args.get ("--makehuman", makehuman);
+    count = std::stoi (args.get ("--count", std::to_string (count)));
+    seed = std::stoull (args.get ("--seed", std::to_string (seed)));
+    rest = args.has ("--rest");
+    remesh = std::stod (args.get ("--remesh", "0"));
+    grid = args.get ("--grid");
+    vts = args.has ("--vts");
+    columns = std::stoi (args.get ("--columns", std::to_string (columns)));
     if (out.empty () || count < 1)
     {
       usage ();

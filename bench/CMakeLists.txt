@@ -12,3 +12,8 @@ if(TARGET sgsoft_test_support)
 else()
   message(STATUS "bench_geodesics needs the test support library (SGSOFT_BUILD_TESTS=ON); skipped")
 endif()
+
+# Cost of the MakeHuman template and its correspondence field S~ at several resolutions.
+add_executable(field_stats field_stats.cpp)
+target_link_libraries(field_stats PRIVATE pcl_sgsoft)
+target_compile_definitions(field_stats PRIVATE SGSOFT_DEFAULT_MAKEHUMAN_DIR="${SGSOFT_DEFAULT_MAKEHUMAN_DIR}")

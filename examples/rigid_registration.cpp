@@ -4,8 +4,10 @@
 // target is a copy of it with 30% cut away by a random plane, moved by a random rotation and
 // translation, with Gaussian noise of 0.5% of the bounding-box diagonal on every point.
 //   SGSoftFeatureEstimation -> CorrespondenceEstimationSGSoft (scan -> full cloud)
-//   -> CorrespondenceRejectorSampleConsensus -> TransformationEstimationSVD
-// Prints the rotation error in degrees; exits 1 above 2 degrees.
+//   -> CorrespondenceRejectorSampleConsensus (coarse) -> CorrespondenceRejectorDistance (fine)
+//   -> TransformationEstimationSVD, then IterativeClosestPoint to polish
+// Prints the rotation error in degrees, from the features alone and after ICP; exits 1
+// when the final error is above 2 degrees.
 //
 // Usage: example_rigid_registration [CLOUD_OR_MESH] [SEED]
 #include <pcl_sgsoft/features/sgsoft_feature.h>
@@ -15,6 +17,8 @@
 
 #include <pcl/common/common.h>
 #include <pcl/common/transforms.h>
+#include <pcl/registration/correspondence_rejection_distance.h>
+#include <pcl/registration/icp.h>
 #include <pcl/registration/correspondence_rejection_sample_consensus.h>
 #include <pcl/registration/transformation_estimation_svd.h>
 
@@ -94,24 +98,53 @@ main (int argc, char** argv)
                    .norm () < 0.02f * diagonal;
     std::cout << right << " of " << candidates->size () << " candidate pairs are within 2% of the diagonal of the truth\n";
 
+    // Coarse: RANSAC over the descriptor matches (3-point rigid hypotheses, 3% inlier band).
     pcl::registration::CorrespondenceRejectorSampleConsensus<pcl::PointXYZ> ransac;
     ransac.setInputSource (source);
     ransac.setInputTarget (target);
-    ransac.setInlierThreshold (0.01 * diagonal);
+    ransac.setInlierThreshold (0.03 * diagonal);
     ransac.setMaximumIterations (50000);
-    ransac.setRefineModel (true);
+    ransac.setRefineModel (false); // PCL's refinement can discard every inlier; the fine stage below refines
     ransac.setInputCorrespondences (candidates);
+    auto coarse = pcl::make_shared<pcl::Correspondences> ();
+    ransac.getCorrespondences (*coarse);
+    if (coarse->size () < 3 || coarse->size () == candidates->size ())
+      throw std::runtime_error ("sample consensus found no rigid motion");
+
+    // Fine: keep the matches that the coarse motion brings within 1.5% of the diagonal, then SVD.
+    auto moved = pcl::make_shared<Cloud> ();
+    pcl::transformPointCloud (*source, *moved, ransac.getBestTransformation ());
+    pcl::registration::CorrespondenceRejectorDistance close;
+    close.setInputSource<pcl::PointXYZ> (moved);
+    close.setInputTarget<pcl::PointXYZ> (target);
+    close.setMaximumDistance (0.015f * diagonal);
+    close.setInputCorrespondences (coarse);
     pcl::Correspondences inliers;
-    ransac.getCorrespondences (inliers);
+    close.getCorrespondences (inliers);
 
     Eigen::Matrix4f estimate = Eigen::Matrix4f::Identity ();
     pcl::registration::TransformationEstimationSVD<pcl::PointXYZ, pcl::PointXYZ> svd;
     svd.estimateRigidTransformation (*source, *target, inliers, estimate);
 
-    const Eigen::Matrix3f residual = estimate.topLeftCorner<3, 3> ().transpose () * truth.linear ();
-    const double degrees = Eigen::AngleAxisf (residual).angle () * 180.0 / 3.14159265358979323846;
-    std::cout << candidates->size () << " correspondences, " << inliers.size ()
-              << " RANSAC inliers; rotation error " << degrees << " degrees\n";
+    auto rotationError = [&] (const Eigen::Matrix4f& m) {
+      const Eigen::Matrix3f residual = m.topLeftCorner<3, 3> ().transpose () * truth.linear ();
+      return Eigen::AngleAxisf (residual).angle () * 180.0 / 3.14159265358979323846;
+    };
+    std::cout << candidates->size () << " correspondences, " << coarse->size () << " RANSAC inliers, " << inliers.size ()
+              << " within 1.5% after it; rotation error from the features alone " << rotationError (estimate) << " degrees\n";
+
+    // Polish: point-to-point ICP of the scan onto the full cloud, from the feature-based motion
+    // (the scan is the subset, so every scan point has a partner).
+    pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> icp;
+    icp.setInputSource (target);
+    icp.setInputTarget (source);
+    icp.setMaxCorrespondenceDistance (0.02 * diagonal);
+    icp.setMaximumIterations (50);
+    Cloud aligned;
+    icp.align (aligned, estimate.inverse ());
+    const Eigen::Matrix4f refined = icp.getFinalTransformation ().inverse ();
+    const double degrees = rotationError (refined);
+    std::cout << "after ICP refinement: rotation error " << degrees << " degrees\n";
     return inliers.size () >= 3 && degrees <= 2.0 ? 0 : 1;
   }
   catch (const std::exception& e)

@@ -111,7 +111,8 @@ localFrameDescriptors (const Surface& surface, const LocalFrameOptions& options)
   const double scale = surfaceScale (surface);
   // Each neighbour stands for its share of the surface, so the moments approximate surface
   // integrals and do not depend on how densely (or unevenly) the surface is sampled.
-  const Eigen::VectorXd share = surface.isPointCloud () ? Eigen::VectorXd::Ones (n) : vertexAreas (surface);
+  const Eigen::VectorXd share =
+      surface.isPointCloud () || !options.area_weighted ? Eigen::VectorXd::Ones (n) : vertexAreas (surface);
 
   DescriptorMatrix out (n, localFrameDescriptorSize (options));
   out.setZero ();

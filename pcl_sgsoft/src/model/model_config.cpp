@@ -25,7 +25,8 @@ modelConfigToJson (const ModelConfig& c)
         {"hks_t_max", in.spectral.hks_t_max},
         {"wks_log_lambda_min", in.spectral.wks_log_lambda_min},
         {"wks_log_lambda_max", in.spectral.wks_log_lambda_max},
-        {"local_radii", in.local.radii}}},
+        {"local_radii", in.local.radii},
+        {"local_area_weighted", in.local.area_weighted}}},
       {"vertex_width", c.vertex_width},
       {"token_width", c.token_width},
       {"layers", c.layers},
@@ -74,6 +75,7 @@ modelConfigFromJson (const std::string& text)
       get (in, "wks_log_lambda_min", c.inputs.spectral.wks_log_lambda_min);
       get (in, "wks_log_lambda_max", c.inputs.spectral.wks_log_lambda_max);
       get (in, "local_radii", c.inputs.local.radii);
+      get (in, "local_area_weighted", c.inputs.local.area_weighted);
     }
     get (j, "vertex_width", c.vertex_width);
     get (j, "token_width", c.token_width);

@@ -114,23 +114,19 @@ loadTrainConfig (const std::string& path)
       get (d, "parts", c.data.parts);
       get (d, "midline_radius", c.data.midline_radius);
       get (d, "remeshed_variants", c.data.remeshed_variants);
-      std::vector<double> range;
-      if (d.contains ("remesh_edge"))
-      {
-        get (d, "remesh_edge", range);
-        if (range.size () != 2 || !(range[0] > 0) || range[1] < range[0])
-          throw std::runtime_error ("remesh_edge must be [min, max] with 0 < min <= max");
-        c.data.remesh_edge_min = range[0];
-        c.data.remesh_edge_max = range[1];
-      }
-      if (d.contains ("decimate_keep"))
-      {
-        get (d, "decimate_keep", range);
-        if (range.size () != 2 || !(range[0] > 0) || range[1] < range[0] || range[1] > 1)
-          throw std::runtime_error ("decimate_keep must be [min, max] with 0 < min <= max <= 1");
-        c.data.decimate_keep_min = range[0];
-        c.data.decimate_keep_max = range[1];
-      }
+      // [min, max] ranges, with an upper limit where one applies.
+      auto range = [&] (const char* key, double& low, double& high, double upper) {
+        if (!d.contains (key))
+          return;
+        std::vector<double> r;
+        get (d, key, r);
+        if (r.size () != 2 || !(r[0] > 0) || r[1] < r[0] || r[1] > upper)
+          throw std::runtime_error (std::string (key) + " must be [min, max] with 0 < min <= max <= " + std::to_string (upper));
+        low = r[0];
+        high = r[1];
+      };
+      range ("remesh_edge", c.data.remesh_edge_min, c.data.remesh_edge_max, 1.0);
+      range ("decimate_keep", c.data.decimate_keep_min, c.data.decimate_keep_max, 1.0);
       std::vector<std::string> train, validation;
       get (d, "train", train);
       get (d, "validation", validation);

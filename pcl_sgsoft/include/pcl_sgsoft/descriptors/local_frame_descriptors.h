@@ -16,6 +16,9 @@ namespace sgsoft {
 struct LocalFrameOptions
 {
   std::vector<double> radii{0.03, 0.06, 0.12};
+  /** Mesh neighbours weighted by vertex area (density-independent). false: plain vertex
+   * averages, as the first shipped human model was trained with. */
+  bool area_weighted = true;
 };
 
 /** \brief Number of values per vertex for \a options (kLocalFrameValuesPerRadius per radius). */
