@@ -4,6 +4,7 @@
 #include <pcl_sgsoft/features/sgsoft_feature.h>
 #include <pcl_sgsoft/mesh/pcl_conversions.h>
 
+#include <pcl/io/pcd_io.h>
 #include <pcl/kdtree/kdtree_flann.h>
 
 #include <gtest/gtest.h>
@@ -79,6 +80,21 @@ TEST (SGSoftFeatureEstimation, PointTypeWorksWithPclKdTree)
   std::vector<float> sq;
   ASSERT_EQ (tree.nearestKSearch ((*features)[42], 1, nn, sq), 1);
   EXPECT_EQ (nn[0], 42);
+
+  // PCD I/O: the registered fields round-trip exactly (binary) and the field is named.
+  const std::string path = sgsoft_test::freshDirectory ("feature_pcd") + "/features.pcd";
+  ASSERT_EQ (pcl::io::savePCDFileBinary (path, *features), 0);
+  pcl::PointCloud<pcl::SGSoftSignature64> back;
+  ASSERT_EQ (pcl::io::loadPCDFile (path, back), 0);
+  ASSERT_EQ (back.size (), features->size ());
+  for (std::size_t i = 0; i < back.size (); i += 37)
+    for (int k = 0; k < 64; ++k)
+      ASSERT_EQ (back[i].descriptor[k], (*features)[i].descriptor[k]);
+  pcl::PCLPointCloud2 header;
+  ASSERT_EQ (pcl::io::loadPCDFile (path, header), 0);
+  ASSERT_EQ (header.fields.size (), 1u);
+  EXPECT_EQ (header.fields[0].name, "sgsoft64");
+  EXPECT_EQ (header.fields[0].count, 64u);
 }
 
 TEST (SGSoftFeatureEstimation, EmptyInputFailsCleanly)
