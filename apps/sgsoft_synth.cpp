@@ -1,6 +1,7 @@
 // sgsoft_synth --out DIR [--makehuman DIR] [--count N] [--seed S] [--rest] [--remesh EDGE]
-//              [--grid FILE.png] [--columns C] [--vts]
-// Generates random MakeHuman bodies (shape and pose), each written as DIR/human_NNNN.off with
+//              [--grid FILE.png] [--columns C] [--vts] [--bvh POSE.bvh]
+// Generates random MakeHuman bodies (shape and pose; --bvh: the first frame of a BVH pose
+// such as MakeHuman's poses/benchmark.bvh instead of random poses), each written as DIR/human_NNNN.off with
 // its parameters (human_NNNN.json). Vertex i of every body is template vertex i; with
 // --remesh (edge length in units of sqrt(area)) each body is isotropically remeshed and
 // human_NNNN.anchors gives each vertex's template vertex (one 0-based index per line) and
@@ -51,7 +52,7 @@ void
 usage ()
 {
   std::cerr << "usage: sgsoft_synth --out DIR [--makehuman DIR] [--count N] [--seed S] [--rest] [--remesh EDGE]\n"
-               "                    [--grid FILE.png] [--columns C] [--vts]\n"
+               "                    [--grid FILE.png] [--columns C] [--vts] [--bvh POSE.bvh]\n"
                "       sgsoft_synth --training-set CONFIG.json [--cache DIR]\n";
 }
 
@@ -101,7 +102,7 @@ main (int argc, char** argv)
   {
     const auto args = sgsoft_apps::parseArguments (
         argc, argv, {{"--out", 1}, {"--makehuman", 1}, {"--count", 1}, {"--seed", 1}, {"--rest", 0}, {"--remesh", 1},
-                     {"--grid", 1}, {"--vts", 0}, {"--columns", 1}, {"--help", 0}});
+                     {"--grid", 1}, {"--vts", 0}, {"--columns", 1}, {"--bvh", 1}, {"--help", 0}});
     if (args.has ("--help") || !args.positional.empty ())
     {
       usage ();
@@ -116,6 +117,7 @@ main (int argc, char** argv)
     grid = args.get ("--grid");
     vts = args.has ("--vts");
     columns = std::stoi (args.get ("--columns", std::to_string (columns)));
+    const std::string bvh = args.get ("--bvh");
     if (out.empty () || count < 1)
     {
       usage ();
@@ -135,7 +137,7 @@ main (int argc, char** argv)
     for (int k = 0; k < count; ++k)
     {
       const HumanShape shape = HumanGenerator::randomShape (rng);
-      const HumanPose pose = rest ? HumanPose () : HumanGenerator::randomPose (rng);
+      const HumanPose pose = !bvh.empty () ? readBvhPose (bvh) : rest ? HumanPose () : HumanGenerator::randomPose (rng);
       AnchoredSurface body = anchorToItself (generator.generate (shape, pose));
       if (remesh > 0)
         body = remeshIsotropic (body, remesh * std::uniform_real_distribution<double> (0.9, 1.1) (rng));

@@ -1,6 +1,7 @@
 // The MakeHuman generator, its template (parts, symmetry) and the anchored augmentations.
 #include "support/test_shapes.h"
 
+#include <pcl_sgsoft/geodesics/geodesic_solver.h>
 #include <pcl_sgsoft/mesh/surface_io.h>
 #include <pcl_sgsoft/mesh/surface_properties.h>
 #include <pcl_sgsoft/mesh/surface_validation.h>
@@ -167,6 +168,7 @@ TEST (Augmentation, CutsKeepOnePieceAndAnchorsAndRigidMotionsKeepAnchors)
   EXPECT_GT (kept, 0.6);
   EXPECT_LT (kept, 0.8);
   EXPECT_EQ (maxOf (anchorDisplacements (start, cut)), 0.0) << "cut vertices keep their own anchors";
+  EXPECT_NO_THROW (makeGeodesicSolver (cut.surface)) << "the kept piece is edge-connected, usable by the heat method";
   const AnchoredSurface ball = cutGeodesicBall (start, 0.2, rng);
   EXPECT_LT (ball.surface.numVertices (), shape.numVertices ());
   Surface validated = ball.surface;
@@ -206,4 +208,35 @@ TEST (SyntheticSet, BuildsResumablyWithAnchorsForEveryVertex)
   const auto again = buildSyntheticSet (o); // resumes: nothing to redo
   EXPECT_EQ (again.size (), files.size ());
   EXPECT_EQ (std::filesystem::last_write_time (files[0].mesh_path), before);
+}
+
+TEST (HumanGenerator, ShippedBvhPosesApply)
+{
+  const HumanGenerator generator (assets ());
+  const std::string poses = std::string (SGSOFT_TEST_MAKEHUMAN_DIR) + "/poses/";
+  const HumanPose t = readBvhPose (poses + "tpose.bvh");
+  EXPECT_GT (t.rotations.size (), 50u);
+  // In the T-pose the hands are level with the shoulders; at rest (an A-pose) far below.
+  const auto parts = skinningPartLabels (generator.assets ());
+  const auto& names = bodyPartScheme ().names;
+  auto meanY = [&] (const Surface& body, const std::string& part) {
+    double y = 0;
+    int n = 0;
+    for (std::size_t v = 0; v < parts.size (); ++v)
+      if (names[static_cast<std::size_t> (parts[v])] == part)
+      {
+        y += body.vertices (static_cast<Eigen::Index> (v), 1);
+        ++n;
+      }
+    return y / std::max (1, n);
+  };
+  auto handDrop = [&] (const Surface& body) { return meanY (body, "upper_arm.L") - meanY (body, "hand.L"); };
+  const Surface rest = generator.generate (HumanShape ());
+  const Surface tposed = generator.generate (HumanShape (), t);
+  const double height = rest.vertices.col (1).maxCoeff () - rest.vertices.col (1).minCoeff ();
+  EXPECT_GT (handDrop (rest), 0.1 * height);
+  EXPECT_LT (std::abs (handDrop (tposed)), 0.03 * height);
+  EXPECT_TRUE (closedAndManifold (generator.generate (HumanShape (), readBvhPose (poses + "benchmark.bvh"))));
+  EXPECT_THROW (readBvhPose (poses + "missing.bvh"), std::runtime_error);
+  EXPECT_THROW (readBvhPose (poses + "tpose.meta"), std::runtime_error);
 }

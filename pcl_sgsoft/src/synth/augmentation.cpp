@@ -98,46 +98,54 @@ keepLargestPiece (const AnchoredSurface& in, const std::vector<char>& keep, cons
   for (int f = 0; f < s.numFaces (); ++f)
     if (keep[s.faces (f, 0)] && keep[s.faces (f, 1)] && keep[s.faces (f, 2)])
       kept_faces.push_back (f);
-  // Union-find over vertices through the kept faces.
-  std::vector<int> parent (static_cast<std::size_t> (s.numVertices ()));
-  for (std::size_t v = 0; v < parent.size (); ++v)
-    parent[v] = static_cast<int> (v);
-  auto find = [&] (int v) {
-    while (parent[v] != v)
-      v = parent[v] = parent[parent[v]];
-    return v;
+  // Union-find over the kept faces through shared edges: pieces that touch only at a
+  // vertex are separate (the heat method cannot cross a non-manifold vertex).
+  std::vector<int> parent (kept_faces.size ());
+  for (std::size_t f = 0; f < parent.size (); ++f)
+    parent[f] = static_cast<int> (f);
+  auto find = [&] (int f) {
+    while (parent[static_cast<std::size_t> (f)] != f)
+      f = parent[static_cast<std::size_t> (f)] = parent[static_cast<std::size_t> (parent[static_cast<std::size_t> (f)])];
+    return f;
   };
-  for (int f : kept_faces)
-    for (int k = 1; k < 3; ++k)
-      parent[find (s.faces (f, 0))] = find (s.faces (f, k));
+  std::map<std::pair<int, int>, int> face_of_edge;
+  for (std::size_t k = 0; k < kept_faces.size (); ++k)
+    for (int c = 0; c < 3; ++c)
+    {
+      const int a = s.faces (kept_faces[k], c), b = s.faces (kept_faces[k], (c + 1) % 3);
+      const auto [it, fresh] = face_of_edge.emplace (std::make_pair (std::min (a, b), std::max (a, b)), static_cast<int> (k));
+      if (!fresh)
+        parent[static_cast<std::size_t> (find (static_cast<int> (k)))] = find (it->second);
+    }
   std::map<int, int> faces_per_root;
-  for (int f : kept_faces)
-    ++faces_per_root[find (s.faces (f, 0))];
+  for (std::size_t k = 0; k < kept_faces.size (); ++k)
+    ++faces_per_root[find (static_cast<int> (k))];
   if (faces_per_root.empty ())
     throw SurfaceError (s.origin + ": " + what + " removed the whole surface");
   const int root = std::max_element (faces_per_root.begin (), faces_per_root.end (),
                                      [] (const auto& a, const auto& b) { return a.second < b.second; })
                        ->first;
-  std::vector<int> new_index (parent.size (), -1);
+  std::vector<int> new_index (static_cast<std::size_t> (s.numVertices ()), -1);
   AnchoredSurface out;
   std::vector<Eigen::RowVector3d> v;
   std::vector<Eigen::RowVector3i> f_out;
-  for (int f : kept_faces)
+  for (std::size_t k = 0; k < kept_faces.size (); ++k)
   {
-    if (find (s.faces (f, 0)) != root)
+    const int f = kept_faces[k];
+    if (find (static_cast<int> (k)) != root)
       continue;
     Eigen::RowVector3i tri;
-    for (int k = 0; k < 3; ++k)
+    for (int c = 0; c < 3; ++c)
     {
-      int& id = new_index[static_cast<std::size_t> (s.faces (f, k))];
+      int& id = new_index[static_cast<std::size_t> (s.faces (f, c))];
       if (id < 0)
       {
         id = static_cast<int> (v.size ());
-        v.push_back (s.vertices.row (s.faces (f, k)));
-        out.anchors.push_back (in.anchors[static_cast<std::size_t> (s.faces (f, k))]);
-        out.surface.original_index.push_back (s.faces (f, k));
+        v.push_back (s.vertices.row (s.faces (f, c)));
+        out.anchors.push_back (in.anchors[static_cast<std::size_t> (s.faces (f, c))]);
+        out.surface.original_index.push_back (s.faces (f, c));
       }
-      tri[k] = id;
+      tri[c] = id;
     }
     f_out.push_back (tri);
   }

@@ -1,6 +1,7 @@
 #include <pcl_sgsoft/synth/human_generator.h>
 
 #include <algorithm>
+#include <fstream>
 #include <cmath>
 #include <stdexcept>
 
@@ -101,6 +102,83 @@ defaultJointRanges ()
   return ranges;
 }
 
+HumanPose
+readBvhPose (const std::string& path, int frame)
+{
+  std::ifstream in (path);
+  if (!in)
+    throw std::runtime_error (path + ": cannot open BVH file");
+  struct Joint
+  {
+    std::string name;
+    std::vector<std::string> channels;
+  };
+  std::vector<Joint> joints;
+  std::string token;
+  int frames = 0;
+  while (in >> token)
+  {
+    if (token == "ROOT" || token == "JOINT")
+    {
+      joints.emplace_back ();
+      in >> joints.back ().name;
+    }
+    else if (token == "CHANNELS")
+    {
+      int n = 0;
+      if (joints.empty () || !(in >> n) || n < 0 || n > 6)
+        throw std::runtime_error (path + ": malformed CHANNELS line");
+      joints.back ().channels.resize (static_cast<std::size_t> (n));
+      for (auto& c : joints.back ().channels)
+        in >> c;
+    }
+    else if (token == "Frames:")
+      in >> frames;
+    else if (token == "Time:")
+    {
+      double frame_time;
+      in >> frame_time;
+      break; // the values follow
+    }
+  }
+  if (joints.empty () || frames < 1)
+    throw std::runtime_error (path + ": no joints or no frames (not a BVH file?)");
+  if (frame < 0 || frame >= frames)
+    throw std::runtime_error (path + ": frame " + std::to_string (frame) + " asked of " + std::to_string (frames));
+  std::size_t per_frame = 0;
+  for (const auto& j : joints)
+    per_frame += j.channels.size ();
+  std::vector<double> values (per_frame);
+  for (int f = 0; f <= frame; ++f)
+    for (double& v : values)
+      if (!(in >> v))
+        throw std::runtime_error (path + ": frame " + std::to_string (f) + " has fewer than " + std::to_string (per_frame) + " values");
+  // BVH files from MakeHuman are z-up with the body facing -y; MakeHuman meshes are y-up facing +z.
+  Eigen::Matrix3d to_mesh;
+  to_mesh << 1, 0, 0, 0, 0, 1, 0, -1, 0;
+  HumanPose pose;
+  std::size_t k = 0;
+  for (std::size_t j = 0; j < joints.size (); ++j)
+  {
+    Eigen::Matrix3d r = Eigen::Matrix3d::Identity ();
+    for (const auto& c : joints[j].channels)
+    {
+      const double v = values[k++];
+      const double radians = v * kPi / 180.0;
+      if (c == "Xrotation")
+        r = r * Eigen::AngleAxisd (radians, Eigen::Vector3d::UnitX ()).toRotationMatrix ();
+      else if (c == "Yrotation")
+        r = r * Eigen::AngleAxisd (radians, Eigen::Vector3d::UnitY ()).toRotationMatrix ();
+      else if (c == "Zrotation")
+        r = r * Eigen::AngleAxisd (radians, Eigen::Vector3d::UnitZ ()).toRotationMatrix ();
+    }
+    if (j == 0)
+      continue; // the root's rotation only orients the whole body
+    pose.rotations[joints[j].name] = to_mesh * r * to_mesh.transpose ();
+  }
+  return pose;
+}
+
 HumanGenerator::HumanGenerator (std::shared_ptr<const MakeHumanAssets> assets) : assets_ (std::move (assets))
 {
   if (!assets_)
@@ -141,7 +219,13 @@ HumanGenerator::generate (const HumanShape& shape, const HumanPose& pose) const
   for (std::size_t b = 0; b < bones.size (); ++b)
   {
     Eigen::Isometry3d local = Eigen::Isometry3d::Identity ();
-    if (const auto it = pose.angles.find (bones[b].name); it != pose.angles.end ())
+    if (const auto r = pose.rotations.find (bones[b].name); r != pose.rotations.end ())
+    {
+      const Eigen::Vector3d head = jointPosition (bones[b].head_joint);
+      local.linear () = r->second;
+      local.translation () = head - r->second * head;
+    }
+    else if (const auto it = pose.angles.find (bones[b].name); it != pose.angles.end ())
     {
       const Eigen::Vector3d head = jointPosition (bones[b].head_joint);
       Eigen::Vector3d along = jointPosition (bones[b].tail_joint) - head;

@@ -1,6 +1,7 @@
 #include <pcl_sgsoft/train/synthetic_set.h>
 
 #include <pcl_sgsoft/eval/distance_cache.h>
+#include <pcl_sgsoft/geodesics/geodesic_solver.h>
 #include <pcl_sgsoft/mesh/surface_io.h>
 #include <pcl_sgsoft/mesh/surface_properties.h>
 #include <pcl_sgsoft/synth/augmentation.h>
@@ -130,23 +131,39 @@ buildSyntheticSet (const SyntheticSetOptions& o, const ShapeInputOptions* input_
       f.mesh_path = (dir / "shapes" / (std::string (name) + (cloud ? ".ply" : ".off"))).string ();
       f.anchors_path = (dir / "shapes" / (std::string (name) + ".anchors")).string ();
       f.validation = b >= o.bodies;
-      if (!fs::exists (f.anchors_path))
+      // A variant that the pipeline cannot use (a cut that leaves pieces hanging on single
+      // vertices, say) is drawn again with the next seed, at most three times.
+      for (int attempt = 0; !fs::exists (f.anchors_path); ++attempt)
       {
         if (!have_body)
         {
           body = anchorToItself (generator.generate (shape, pose));
           have_body = true;
         }
-        std::mt19937_64 variant_rng (rng () ^ static_cast<std::uint64_t> (k) * 0x9e3779b97f4a7c15ull);
-        AnchoredSurface v = makeVariant (body, k, variant_rng);
-        for (int& a : v.anchors) // body vertex -> template vertex
-          a = tmpl.template_of_body[static_cast<std::size_t> (a)];
-        if (cloud)
-          savePly (f.mesh_path, v.surface);
-        else
-          saveOff (f.mesh_path, v.surface);
-        writeAnchors (f.anchors_path, v.anchors);
-        ++made;
+        // Seeded by (set seed, body, variant, attempt) only, so a resumed build makes the same files.
+        std::mt19937_64 variant_rng (((o.seed * 1000003ull + static_cast<std::uint64_t> (b)) * 1000033ull +
+                                      static_cast<std::uint64_t> (k)) * 31ull + static_cast<std::uint64_t> (attempt));
+        try
+        {
+          AnchoredSurface v = makeVariant (body, k, variant_rng);
+          for (int& a : v.anchors) // body vertex -> template vertex
+            a = tmpl.template_of_body[static_cast<std::size_t> (a)];
+          if (cloud)
+            savePly (f.mesh_path, v.surface);
+          else
+            saveOff (f.mesh_path, v.surface);
+          Surface check = loadSurface (f.mesh_path);
+          makeGeodesicSolver (check); // the variant must be usable, not only writable
+          writeAnchors (f.anchors_path, v.anchors);
+          ++made;
+        }
+        catch (const std::exception& e)
+        {
+          fs::remove (f.mesh_path);
+          if (attempt >= 2)
+            throw std::runtime_error (f.name + ": no usable variant in 3 tries (" + e.what () + ")");
+          std::cerr << "\n  " << f.name << ": redrawn (" << e.what () << ")\n";
+        }
       }
       if (input_options)
         cachedShapeInputs (f.mesh_path, loadSurface (f.mesh_path), *input_options, cache_dir);

@@ -39,7 +39,18 @@ struct HumanPose
    * the lateral axis (positive moves it backward), abduction about the axis across it
    * (positive moves it away from the midline), twist about the bone itself. */
   std::map<std::string, Eigen::Vector3d> angles;
+  /** \brief bone name -> rotation about its head joint in the rest frame (MakeHuman axes);
+   * takes precedence over angles. This is how BVH poses are applied. */
+  std::map<std::string, Eigen::Matrix3d> rotations;
 };
+
+/** \brief One frame of a BVH file (MakeHuman's poses/*.bvh) as a pose: each joint's rotation
+ * channels, composed in the file's channel order, converted from the file's z-up axes to
+ * MakeHuman's y-up axes. Joints are matched to bones by name; root translation is ignored.
+ * \throws std::runtime_error naming the file for a missing file, a malformed hierarchy or
+ * too few values in the frame. */
+HumanPose
+readBvhPose (const std::string& path, int frame = 0);
 
 /** \brief The range of one joint: (flexion, abduction, twist) lower and upper bounds in degrees. */
 struct JointRange
