@@ -122,9 +122,15 @@ main (int argc, char** argv)
     pcl::Correspondences inliers;
     close.getCorrespondences (inliers);
 
-    Eigen::Matrix4f estimate = Eigen::Matrix4f::Identity ();
-    pcl::registration::TransformationEstimationSVD<pcl::PointXYZ, pcl::PointXYZ> svd;
-    svd.estimateRigidTransformation (*source, *target, inliers, estimate);
+    // With fewer than 3 pairs left, SVD has nothing to fit: keep the coarse motion.
+    Eigen::Matrix4f estimate = ransac.getBestTransformation ();
+    if (inliers.size () >= 3)
+    {
+      pcl::registration::TransformationEstimationSVD<pcl::PointXYZ, pcl::PointXYZ> svd;
+      svd.estimateRigidTransformation (*source, *target, inliers, estimate);
+    }
+    if (!estimate.allFinite ())
+      throw std::runtime_error ("no finite rigid motion from the correspondences");
 
     auto rotationError = [&] (const Eigen::Matrix4f& m) {
       const Eigen::Matrix3f residual = m.topLeftCorner<3, 3> ().transpose () * truth.linear ();
