@@ -17,3 +17,7 @@ endif()
 add_executable(field_stats field_stats.cpp)
 target_link_libraries(field_stats PRIVATE pcl_sgsoft)
 target_compile_definitions(field_stats PRIVATE SGSOFT_DEFAULT_MAKEHUMAN_DIR="${SGSOFT_DEFAULT_MAKEHUMAN_DIR}")
+
+# Agreement of the network inputs at ground-truth correspondences (discretisation robustness).
+add_executable(input_agreement input_agreement.cpp)
+target_link_libraries(input_agreement PRIVATE pcl_sgsoft)

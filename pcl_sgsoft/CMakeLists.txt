@@ -18,6 +18,7 @@ add_library(pcl_sgsoft SHARED
   src/descriptors/laplacian.cpp
   src/descriptors/spectral_descriptors.cpp
   src/descriptors/local_frame_descriptors.cpp
+  src/descriptors/orientation_descriptors.cpp
   src/model/shape_inputs.cpp
   src/model/model_config.cpp
   src/model/sgsoft_network.cpp

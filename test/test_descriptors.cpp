@@ -2,6 +2,7 @@
 #include "support/test_shapes.h"
 
 #include <pcl_sgsoft/descriptors/local_frame_descriptors.h>
+#include <pcl_sgsoft/descriptors/orientation_descriptors.h>
 #include <pcl_sgsoft/descriptors/spectral_descriptors.h>
 
 #include <gtest/gtest.h>
@@ -70,4 +71,58 @@ TEST (LocalFrameDescriptors, WorkOnPointClouds)
   EXPECT_EQ (d.rows (), cloud.numVertices ());
   EXPECT_TRUE (d.allFinite ());
   EXPECT_LT (relativeDifference (d, localFrameDescriptors (sgsoft_test::rigidlyMoved (cloud, 4.0))), 1e-3);
+}
+
+TEST (OrientationDescriptors, GradientOfALinearFunctionIsExact)
+{
+  // f = 2x - y on a flat grid: every vertex gradient is (2, -1, 0), boundary vertices included.
+  const Surface grid = sgsoft_test::makeGrid (12, 9, 0.1);
+  DescriptorMatrix f (grid.numVertices (), 1);
+  for (int i = 0; i < grid.numVertices (); ++i)
+    f (i, 0) = static_cast<float> (2.0 * grid.vertices (i, 0) - grid.vertices (i, 1));
+  Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> normals (grid.numVertices (), 3);
+  normals.rowwise () = Eigen::RowVector3d (0, 0, 1);
+  const auto g = vertexGradients (grid, f, normals);
+  ASSERT_EQ (g.size (), 1u);
+  for (int i = 0; i < grid.numVertices (); ++i)
+    EXPECT_LT ((g[0].row (i) - Eigen::RowVector3d (2, -1, 0)).norm (), 1e-5) << "vertex " << i;
+}
+
+TEST (OrientationDescriptors, ChangeSignUnderMirroringOnly)
+{
+  const Surface s = sgsoft_test::makeBumpyShape (3000);
+  const SpectralOptions o;
+  const Eigenpairs e = unitAreaEigenpairs (s, o.eigenpairs);
+  DescriptorMatrix spectral (s.numVertices (), o.hks_scales + o.wks_energies);
+  spectral << heatKernelSignature (e, o).array ().log ().matrix (), waveKernelSignature (e, o).array ().log ().matrix ();
+  const OrientationOptions pairs = defaultOrientationPairs (o.hks_scales, o.wks_energies);
+  const DescriptorMatrix d = orientationDescriptors (s, spectral, pairs);
+  ASSERT_EQ (d.cols (), static_cast<Eigen::Index> (pairs.pairs.size ()));
+  EXPECT_GT (d.cwiseAbs ().mean (), 0.1); // not trivially zero
+  EXPECT_LE (d.cwiseAbs ().maxCoeff (), 1.0f);
+  // The spectral channels are the same for moved and mirrored copies (intrinsic); only the
+  // extrinsic orientation changes: rigid motion and scale keep the values, a reflection negates them.
+  EXPECT_LT (relativeDifference (d, orientationDescriptors (sgsoft_test::rigidlyMoved (s, 3.0), spectral, pairs)), 1e-4);
+  EXPECT_LT (relativeDifference (-d, orientationDescriptors (sgsoft_test::mirrored (s), spectral, pairs)), 1e-4);
+  // A bare cloud of the same points (local triangulation, propagated normals) agrees in sign.
+  Surface cloud = s;
+  cloud.faces.resize (0, 3);
+  const DescriptorMatrix dc = orientationDescriptors (cloud, spectral, pairs);
+  EXPECT_GT ((d.array () * dc.array ()).sum () / (d.norm () * dc.norm ()), 0.8);
+}
+
+TEST (OrientationDescriptors, RejectAPairOutsideTheSpectralChannels)
+{
+  const Surface s = sgsoft_test::makeBumpyShape (500);
+  OrientationOptions bad;
+  bad.pairs = {{0, 40}};
+  try
+  {
+    orientationDescriptors (s, DescriptorMatrix::Ones (s.numVertices (), 32), bad);
+    FAIL () << "expected an error";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE (std::string (e.what ()).find ("channel 40"), std::string::npos) << e.what ();
+  }
 }

@@ -85,6 +85,7 @@ TEST (SGSoftModel, WrongInputSizeIsRefused)
   const SGSoftModel model (smallConfig (), 1);
   ModelConfig other = smallConfig ();
   other.inputs.spectral.hks_scales = 4;
+  other.inputs.orientation = defaultOrientationPairs (4, other.inputs.spectral.wks_energies);
   const auto inputs = computeShapeInputs (sgsoft_test::makeBumpyShape (600), other.inputs);
   try
   {
@@ -107,4 +108,25 @@ TEST (ModelConfig, JsonRoundTripAndValidation)
   EXPECT_EQ (back.inputs.local.radii, c.inputs.local.radii);
   EXPECT_THROW (modelConfigFromJson ("{\"token_width\": 30, \"heads\": 4}"), std::runtime_error);
   EXPECT_THROW (modelConfigFromJson ("{"), std::runtime_error);
+}
+
+TEST (ModelConfig, OrientationPairs)
+{
+  // Written out as explicit pairs and read back; "default" expands; absent (older model files): none.
+  const ModelConfig c = smallConfig ();
+  ASSERT_FALSE (c.inputs.orientation.pairs.empty ());
+  EXPECT_EQ (modelConfigFromJson (modelConfigToJson (c)).inputs.orientation.pairs, c.inputs.orientation.pairs);
+  const ModelConfig d = modelConfigFromJson (R"({"inputs": {"orientation_pairs": "default"}})");
+  EXPECT_EQ (d.inputs.orientation.pairs, defaultOrientationPairs (16, 16).pairs);
+  EXPECT_EQ (inputChannels (d.inputs), 16 + 16 + localFrameDescriptorSize () + 12);
+  EXPECT_TRUE (modelConfigFromJson (R"({"inputs": {"centres": 64}})").inputs.orientation.pairs.empty ());
+  try
+  {
+    modelConfigFromJson (R"({"inputs": {"orientation_pairs": [[0, 99]]}})");
+    FAIL () << "expected an error";
+  }
+  catch (const std::runtime_error& e)
+  {
+    EXPECT_NE (std::string (e.what ()).find ("[0, 99]"), std::string::npos) << e.what ();
+  }
 }

@@ -128,6 +128,8 @@ smallModelConfig (int descriptor_dim, int layers)
   c.descriptor_dim = descriptor_dim;
   c.parts = 4;
   c.distance_quantiles = 8;
+  // As the shipped models: with the handedness channels.
+  c.inputs.orientation = pcl::sgsoft::defaultOrientationPairs (c.inputs.spectral.hks_scales, c.inputs.spectral.wks_energies);
   return c;
 }
 

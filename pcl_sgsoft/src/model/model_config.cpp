@@ -26,7 +26,8 @@ modelConfigToJson (const ModelConfig& c)
         {"wks_log_lambda_min", in.spectral.wks_log_lambda_min},
         {"wks_log_lambda_max", in.spectral.wks_log_lambda_max},
         {"local_radii", in.local.radii},
-        {"local_area_weighted", in.local.area_weighted}}},
+        {"local_area_weighted", in.local.area_weighted},
+        {"orientation_pairs", in.orientation.pairs}}},
       {"vertex_width", c.vertex_width},
       {"token_width", c.token_width},
       {"layers", c.layers},
@@ -76,6 +77,16 @@ modelConfigFromJson (const std::string& text)
       get (in, "wks_log_lambda_max", c.inputs.spectral.wks_log_lambda_max);
       get (in, "local_radii", c.inputs.local.radii);
       get (in, "local_area_weighted", c.inputs.local.area_weighted);
+      // A list of [f, g] spectral-channel pairs, or "default" (defaultOrientationPairs); absent:
+      // none, as in models saved before these channels existed.
+      if (in.contains ("orientation_pairs") && in["orientation_pairs"].is_string ())
+      {
+        if (in["orientation_pairs"].get<std::string> () != "default")
+          throw std::runtime_error ("orientation_pairs must be a list of [f, g] pairs or \"default\"");
+        c.inputs.orientation = defaultOrientationPairs (c.inputs.spectral.hks_scales, c.inputs.spectral.wks_energies);
+      }
+      else
+        get (in, "orientation_pairs", c.inputs.orientation.pairs);
     }
     get (j, "vertex_width", c.vertex_width);
     get (j, "token_width", c.token_width);
@@ -92,6 +103,11 @@ modelConfigFromJson (const std::string& text)
   {
     throw std::runtime_error (std::string ("model configuration has a field of the wrong type: ") + e.what ());
   }
+  const int spectral = c.inputs.spectral.hks_scales + c.inputs.spectral.wks_energies;
+  for (const auto& [f, g] : c.inputs.orientation.pairs)
+    if (f < 0 || g < 0 || f >= spectral || g >= spectral)
+      throw std::runtime_error ("model configuration: orientation pair [" + std::to_string (f) + ", " + std::to_string (g) +
+                                "] names a channel outside the " + std::to_string (spectral) + " spectral ones");
   if (c.token_width % c.heads != 0 || c.layers < 1 || c.descriptor_dim < 1 || c.parts < 1 || c.inputs.centres < 1)
     throw std::runtime_error ("model configuration out of range (token_width must divide by heads; sizes >= 1)");
   return c;

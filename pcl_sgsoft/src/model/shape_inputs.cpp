@@ -46,7 +46,8 @@ readMatrix (std::istream& in, M& m)
 int
 inputChannels (const ShapeInputOptions& o)
 {
-  return o.spectral.hks_scales + o.spectral.wks_energies + localFrameDescriptorSize (o.local);
+  return o.spectral.hks_scales + o.spectral.wks_energies + localFrameDescriptorSize (o.local) +
+         static_cast<int> (o.orientation.pairs.size ());
 }
 
 ShapeInputs
@@ -91,11 +92,26 @@ computeShapeInputs (const Surface& surface, const ShapeInputOptions& o, ShapeInp
   t.geodesics = secondsSince (start);
   spectral_and_local.get (); // rethrows what the other stage threw
 
-  in.features.resize (n, inputChannels (o));
+  ShapeInputOptions without = o;
+  without.orientation.pairs.clear ();
+  in.features.resize (n, inputChannels (without));
   in.features << hks, wks, local;
+  appendOrientationChannels (unit, o, in);
   if (timings)
     *timings = t;
   return in;
+}
+
+void
+appendOrientationChannels (const Surface& surface, const ShapeInputOptions& o, ShapeInputs& in)
+{
+  if (o.orientation.pairs.empty ())
+    return;
+  const int spectral = o.spectral.hks_scales + o.spectral.wks_energies;
+  const DescriptorMatrix orientation = orientationDescriptors (surface, in.features.leftCols (spectral), o.orientation);
+  DescriptorMatrix all (in.features.rows (), in.features.cols () + orientation.cols ());
+  all << in.features, orientation;
+  in.features = std::move (all);
 }
 
 void

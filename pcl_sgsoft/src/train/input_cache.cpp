@@ -8,13 +8,13 @@ namespace fs = std::filesystem;
 
 namespace pcl {
 namespace sgsoft {
+namespace {
 
+/** Inputs without orientation channels, from the cache or computed and stored. */
 ShapeInputs
-cachedShapeInputs (const std::string& mesh_path, const Surface& surface, const ShapeInputOptions& o,
-              const std::string& cache_dir)
+cachedStoredInputs (const std::string& mesh_path, const Surface& surface, const ShapeInputOptions& o,
+                    const std::string& cache_dir)
 {
-  if (cache_dir.empty ())
-    return computeShapeInputs (surface, o);
   std::uint64_t key = hashFile (mesh_path);
   for (char c : std::string ("inputs-v2") + std::to_string (o.centres) + "," + std::to_string (o.group_size) + "," +
                     std::to_string (o.ungroup_k) + "," + std::to_string (o.spectral.eigenpairs) + "," +
@@ -31,6 +31,23 @@ cachedShapeInputs (const std::string& mesh_path, const Surface& surface, const S
   ShapeInputs in = computeShapeInputs (surface, o);
   saveShapeInputs (file.string () + ".part", in);
   fs::rename (file.string () + ".part", file);
+  return in;
+}
+
+} // namespace
+
+ShapeInputs
+cachedShapeInputs (const std::string& mesh_path, const Surface& surface, const ShapeInputOptions& o,
+                   const std::string& cache_dir)
+{
+  if (cache_dir.empty ())
+    return computeShapeInputs (surface, o);
+  // The cache holds inputs without the orientation channels (milliseconds to add), so caches
+  // made before those channels existed stay valid.
+  ShapeInputOptions stored = o;
+  stored.orientation.pairs.clear ();
+  ShapeInputs in = cachedStoredInputs (mesh_path, surface, stored, cache_dir);
+  appendOrientationChannels (surface, o, in);
   return in;
 }
 

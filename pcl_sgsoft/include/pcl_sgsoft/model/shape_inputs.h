@@ -5,6 +5,7 @@
 #pragma once
 
 #include <pcl_sgsoft/descriptors/local_frame_descriptors.h>
+#include <pcl_sgsoft/descriptors/orientation_descriptors.h>
 #include <pcl_sgsoft/descriptors/spectral_descriptors.h>
 #include <pcl_sgsoft/geodesics/grouping.h>
 #include <pcl_sgsoft/mesh/surface.h>
@@ -25,6 +26,7 @@ struct ShapeInputOptions
   double ungroup_eps = 1e-4; ///< in (unit-area) distance^p units
   SpectralOptions spectral;
   LocalFrameOptions local;
+  OrientationOptions orientation; ///< handedness channels; none unless the model asks for them
 };
 
 /** \brief Number of per-vertex input channels for \a options. */
@@ -34,7 +36,7 @@ inputChannels (const ShapeInputOptions& options);
 /** \brief One shape, ready for the network. Distances are in units of sqrt(area). */
 struct ShapeInputs
 {
-  DescriptorMatrix features;       ///< N x C: log HKS, log WKS, local-frame moments
+  DescriptorMatrix features;       ///< N x C: log HKS, log WKS, local-frame moments, orientation channels
   std::vector<int> centres;        ///< G centre vertices
   IndexMatrix groups;              ///< G x M member vertices of each patch, nearest first
   WeightMatrix group_distances;    ///< G x M distance of each member to its centre
@@ -54,6 +56,12 @@ struct ShapeInputTimings
 ShapeInputs
 computeShapeInputs (const Surface& surface, const ShapeInputOptions& options = ShapeInputOptions (),
                     ShapeInputTimings* timings = nullptr);
+
+/** \brief Appends the orientation channels of \a options to inputs computed without them
+ * (computeShapeInputs() does this itself; the input cache stores inputs without them, since
+ * they cost milliseconds, and adds them on load). */
+void
+appendOrientationChannels (const Surface& surface, const ShapeInputOptions& options, ShapeInputs& inputs);
 
 /** \brief Binary cache of ShapeInputs (per-shape preprocessing is the slow part of training). */
 void

@@ -1,0 +1,126 @@
+// input_agreement SRC TGT SRC.vts TGT.vts [--model FILE]: how well each network input channel
+// agrees between two shapes at their ground-truth correspondences (Pearson correlation per
+// channel), and the Euclidean error (/ sqrt(area), x100) of nearest-neighbour maps built from
+// the spectral channels, the local-frame channels and the model's descriptors. A diagnostic for
+// discretisation robustness, and of the orientation channels (uncentred correlation, since
+// their sign is the point) (for example FAUST_r against FAUST_a): run by hand.
+#include <pcl_sgsoft/descriptors/orientation_descriptors.h>
+#include <pcl_sgsoft/eval/benchmark_dataset.h>
+#include <pcl_sgsoft/eval/sgsoft_method.h>
+#include <pcl_sgsoft/mesh/surface_io.h>
+#include <pcl_sgsoft/mesh/surface_properties.h>
+#include <pcl_sgsoft/model/sgsoft_model.h>
+
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+
+using namespace pcl::sgsoft;
+
+namespace {
+
+/** Columns standardised over the shape, so channels of different scales can share a map. */
+DescriptorMatrix
+standardised (const DescriptorMatrix& f)
+{
+  DescriptorMatrix out = f;
+  for (int c = 0; c < f.cols (); ++c)
+  {
+    const float mean = f.col (c).mean ();
+    const float sd = std::sqrt ((f.col (c).array () - mean).square ().mean ()) + 1e-6f;
+    out.col (c) = (f.col (c).array () - mean) / sd;
+  }
+  return out;
+}
+
+double
+mapError (const DescriptorMatrix& fs, const DescriptorMatrix& ft, DescriptorMetric metric, const Surface& tgt,
+          const std::vector<int>& gs, const std::vector<int>& gt)
+{
+  DescriptorMatrix q (static_cast<Eigen::Index> (gs.size ()), fs.cols ());
+  for (std::size_t k = 0; k < gs.size (); ++k)
+    q.row (static_cast<Eigen::Index> (k)) = fs.row (gs[k]);
+  const auto nn = exactNearestNeighbours (q, ft, metric);
+  const double scale = surfaceScale (tgt);
+  double sum = 0;
+  for (std::size_t k = 0; k < gs.size (); ++k)
+    sum += (tgt.vertices.row (nn.index[k]) - tgt.vertices.row (gt[k])).norm () / scale;
+  return 100.0 * sum / static_cast<double> (gs.size ());
+}
+
+} // namespace
+
+int
+main (int argc, char** argv)
+{
+  if (argc < 5)
+  {
+    std::cerr << "usage: input_agreement SRC TGT SRC.vts TGT.vts [--model FILE]\n";
+    return 2;
+  }
+  std::string model_path = defaultModelPath ();
+  if (argc >= 7 && std::string (argv[5]) == "--model")
+    model_path = argv[6];
+  try
+  {
+    const auto model = SGSoftModel::load (model_path);
+    const Surface src = loadSurface (argv[1]), tgt = loadSurface (argv[2]);
+    const auto gs = readVts (argv[3]), gt = readVts (argv[4]);
+    const auto& options = model->config ().inputs;
+    const auto si = computeShapeInputs (src, options), ti = computeShapeInputs (tgt, options);
+    const int spectral = options.spectral.hks_scales + options.spectral.wks_energies;
+    std::cout << std::fixed << std::setprecision (3) << "channel correlation at ground truth:\n";
+    for (int c = 0; c < si.features.cols (); ++c)
+    {
+      Eigen::VectorXd a (gs.size ()), b (gs.size ());
+      for (std::size_t k = 0; k < gs.size (); ++k)
+      {
+        a[static_cast<Eigen::Index> (k)] = si.features (gs[k], c);
+        b[static_cast<Eigen::Index> (k)] = ti.features (gt[k], c);
+      }
+      a.array () -= a.mean ();
+      b.array () -= b.mean ();
+      const double r = a.dot (b) / (a.norm () * b.norm () + 1e-12);
+      std::cout << (c < spectral ? "  spectral " : "  local ") << c << ": " << r << "\n";
+    }
+    // The handedness channels (defaultOrientationPairs), whether or not the model uses them.
+    const auto pairs = defaultOrientationPairs (options.spectral.hks_scales, options.spectral.wks_energies);
+    const DescriptorMatrix os = orientationDescriptors (src, si.features.leftCols (spectral), pairs);
+    const DescriptorMatrix ot = orientationDescriptors (tgt, ti.features.leftCols (spectral), pairs);
+    for (int c = 0; c < os.cols (); ++c)
+    {
+      double sum = 0, norm_s = 0, norm_t = 0;
+      for (std::size_t k = 0; k < gs.size (); ++k)
+      {
+        sum += os (gs[k], c) * ot (gt[k], c);
+        norm_s += os (gs[k], c) * os (gs[k], c);
+        norm_t += ot (gt[k], c) * ot (gt[k], c);
+      }
+      std::cout << "  orientation [" << pairs.pairs[static_cast<std::size_t> (c)].first << ", "
+                << pairs.pairs[static_cast<std::size_t> (c)].second << "]: " << sum / std::sqrt (norm_s * norm_t + 1e-12)
+                << "\n";
+    }
+    DescriptorMatrix spectral_orientation_s (os.rows (), spectral + os.cols ()), spectral_orientation_t (ot.rows (), spectral + ot.cols ());
+    spectral_orientation_s << si.features.leftCols (spectral), os;
+    spectral_orientation_t << ti.features.leftCols (spectral), ot;
+    const auto fs = standardised (si.features), ft = standardised (ti.features);
+    const int local = static_cast<int> (fs.cols ()) - spectral;
+    std::cout << "euclidean map error x100 (proxy for the geodesic one):\n"
+              << "  spectral channels: "
+              << mapError (fs.leftCols (spectral), ft.leftCols (spectral), DescriptorMetric::Euclidean, tgt, gs, gt) << "\n"
+              << "  local-frame channels: "
+              << mapError (fs.rightCols (local), ft.rightCols (local), DescriptorMetric::Euclidean, tgt, gs, gt) << "\n"
+              << "  spectral + orientation channels: "
+              << mapError (standardised (spectral_orientation_s), standardised (spectral_orientation_t),
+                           DescriptorMetric::Euclidean, tgt, gs, gt) << "\n"
+              << "  all inputs: " << mapError (fs, ft, DescriptorMetric::Euclidean, tgt, gs, gt) << "\n"
+              << "  model descriptors: "
+              << mapError (model->describe (si), model->describe (ti), DescriptorMetric::Cosine, tgt, gs, gt) << "\n";
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "input_agreement: " << e.what () << "\n";
+    return 1;
+  }
+  return 0;
+}
