@@ -130,3 +130,21 @@ TEST (ModelConfig, OrientationPairs)
     EXPECT_NE (std::string (e.what ()).find ("[0, 99]"), std::string::npos) << e.what ();
   }
 }
+
+TEST (ShapeInputs, IsolatedVerticesTakeTheirNearestMeshVertexInputs)
+{
+  // Validation keeps isolated vertices (indices match the file). They must not enter the
+  // spectrum: each would add a zero eigenvalue and shift every spectral channel.
+  const Surface s = sgsoft_test::makeBumpyShape (1200);
+  Surface with_extra = s;
+  with_extra.vertices.conservativeResize (s.numVertices () + 1, 3);
+  with_extra.vertices.row (s.numVertices ()) = s.vertices.row (17) * 1.001;
+  const auto o = smallConfig ().inputs;
+  const ShapeInputs a = computeShapeInputs (s, o), b = computeShapeInputs (with_extra, o);
+  ASSERT_EQ (b.numVertices (), s.numVertices () + 1);
+  EXPECT_LT ((b.features.topRows (s.numVertices ()) - a.features).norm () / a.features.norm (), 1e-4);
+  EXPECT_LT ((b.features.row (s.numVertices ()) - a.features.row (17)).norm (), 1e-5);
+  EXPECT_EQ (b.centres, a.centres);
+  EXPECT_EQ (b.groups, a.groups);
+  EXPECT_EQ (b.ungroup.centres.row (s.numVertices ()), a.ungroup.centres.row (17));
+}

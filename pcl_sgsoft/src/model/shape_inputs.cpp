@@ -6,6 +6,8 @@
 #include <future>
 #include <cmath>
 #include <fstream>
+#include <limits>
+#include <vector>
 #include <stdexcept>
 
 namespace pcl {
@@ -50,8 +52,11 @@ inputChannels (const ShapeInputOptions& o)
          static_cast<int> (o.orientation.pairs.size ());
 }
 
+namespace {
+
+/** The inputs of a surface every vertex of which lies on a face (or of a cloud). */
 ShapeInputs
-computeShapeInputs (const Surface& surface, const ShapeInputOptions& o, ShapeInputTimings* timings)
+inputsOfReferencedVertices (const Surface& surface, const ShapeInputOptions& o, ShapeInputTimings* timings)
 {
   ShapeInputTimings t;
   Surface unit = surface;
@@ -99,6 +104,80 @@ computeShapeInputs (const Surface& surface, const ShapeInputOptions& o, ShapeInp
   appendOrientationChannels (unit, o, in);
   if (timings)
     *timings = t;
+  return in;
+}
+
+} // namespace
+
+ShapeInputs
+computeShapeInputs (const Surface& surface, const ShapeInputOptions& o, ShapeInputTimings* timings)
+{
+  const int n = surface.numVertices ();
+  std::vector<int> compact (static_cast<std::size_t> (n), -1); // vertex -> index among face vertices
+  if (!surface.isPointCloud ())
+    for (int f = 0; f < surface.numFaces (); ++f)
+      for (int c = 0; c < 3; ++c)
+        compact[static_cast<std::size_t> (surface.faces (f, c))] = 0;
+  std::vector<int> referenced;
+  for (int i = 0; i < n; ++i)
+    if (surface.isPointCloud () || compact[static_cast<std::size_t> (i)] == 0)
+    {
+      compact[static_cast<std::size_t> (i)] = static_cast<int> (referenced.size ());
+      referenced.push_back (i);
+    }
+  if (static_cast<int> (referenced.size ()) == n)
+    return inputsOfReferencedVertices (surface, o, timings);
+
+  // Isolated vertices (kept by validation so that indices match the file) have no area: left
+  // in, each would add a zero eigenvalue with an eigenvector on that one vertex and shift every
+  // spectral channel. The inputs are computed without them; each takes its nearest mesh vertex's.
+  Surface faces_only;
+  faces_only.origin = surface.origin;
+  faces_only.vertices.resize (static_cast<Eigen::Index> (referenced.size ()), 3);
+  for (std::size_t k = 0; k < referenced.size (); ++k)
+    faces_only.vertices.row (static_cast<Eigen::Index> (k)) = surface.vertices.row (referenced[k]);
+  faces_only.faces = surface.faces;
+  for (Eigen::Index f = 0; f < faces_only.faces.rows (); ++f)
+    for (int c = 0; c < 3; ++c)
+      faces_only.faces (f, c) = compact[static_cast<std::size_t> (surface.faces (f, c))];
+  const ShapeInputs part = inputsOfReferencedVertices (faces_only, o, timings);
+
+  std::vector<int> source (static_cast<std::size_t> (n)); // row of `part` each vertex takes
+  for (int i = 0; i < n; ++i)
+  {
+    int& row = source[static_cast<std::size_t> (i)];
+    row = compact[static_cast<std::size_t> (i)];
+    if (row >= 0)
+      continue;
+    double best = std::numeric_limits<double>::infinity ();
+    for (std::size_t k = 0; k < referenced.size (); ++k)
+    {
+      const double d = (surface.vertices.row (referenced[k]) - surface.vertices.row (i)).squaredNorm ();
+      if (d < best)
+      {
+        best = d;
+        row = static_cast<int> (k);
+      }
+    }
+  }
+  ShapeInputs in;
+  in.features.resize (n, part.features.cols ());
+  in.ungroup.centres.resize (n, part.ungroup.centres.cols ());
+  in.ungroup.weights.resize (n, part.ungroup.weights.cols ());
+  for (int i = 0; i < n; ++i)
+  {
+    const int row = source[static_cast<std::size_t> (i)];
+    in.features.row (i) = part.features.row (row);
+    in.ungroup.centres.row (i) = part.ungroup.centres.row (row);
+    in.ungroup.weights.row (i) = part.ungroup.weights.row (row);
+  }
+  for (int c : part.centres)
+    in.centres.push_back (referenced[static_cast<std::size_t> (c)]);
+  in.groups = part.groups;
+  for (Eigen::Index k = 0; k < in.groups.size (); ++k)
+    in.groups.data ()[k] = referenced[static_cast<std::size_t> (in.groups.data ()[k])];
+  in.group_distances = part.group_distances;
+  in.centre_distances = part.centre_distances;
   return in;
 }
 
