@@ -7,6 +7,7 @@ add_library(pcl_sgsoft SHARED
   src/mesh/pcl_conversions.cpp
   src/mesh/cgal_conversions.cpp
   src/mesh/vertex_split.cpp
+  src/mesh/vertex_subset.cpp
   src/mesh/local_triangulation.cpp
   src/geodesics/geodesic_solver.cpp
   src/geodesics/heat_method.cpp

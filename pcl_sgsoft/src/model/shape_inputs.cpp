@@ -1,12 +1,13 @@
 #include <pcl_sgsoft/geodesics/farthest_point_sampling.h>
 #include <pcl_sgsoft/model/shape_inputs.h>
 #include <pcl_sgsoft/mesh/surface_properties.h>
+#include <pcl_sgsoft/mesh/vertex_subset.h>
 
 #include <chrono>
 #include <future>
 #include <cmath>
 #include <fstream>
-#include <limits>
+#include <algorithm>
 #include <vector>
 #include <stdexcept>
 
@@ -97,9 +98,7 @@ inputsOfReferencedVertices (const Surface& surface, const ShapeInputOptions& o, 
   t.geodesics = secondsSince (start);
   spectral_and_local.get (); // rethrows what the other stage threw
 
-  ShapeInputOptions without = o;
-  without.orientation.pairs.clear ();
-  in.features.resize (n, inputChannels (without));
+  in.features.resize (n, hks.cols () + wks.cols () + local.cols ());
   in.features << hks, wks, local;
   appendOrientationChannels (unit, o, in);
   if (timings)
@@ -113,60 +112,33 @@ ShapeInputs
 computeShapeInputs (const Surface& surface, const ShapeInputOptions& o, ShapeInputTimings* timings)
 {
   const int n = surface.numVertices ();
-  std::vector<int> compact (static_cast<std::size_t> (n), -1); // vertex -> index among face vertices
-  if (!surface.isPointCloud ())
-    for (int f = 0; f < surface.numFaces (); ++f)
-      for (int c = 0; c < 3; ++c)
-        compact[static_cast<std::size_t> (surface.faces (f, c))] = 0;
-  std::vector<int> referenced;
-  for (int i = 0; i < n; ++i)
-    if (surface.isPointCloud () || compact[static_cast<std::size_t> (i)] == 0)
-    {
-      compact[static_cast<std::size_t> (i)] = static_cast<int> (referenced.size ());
-      referenced.push_back (i);
-    }
-  if (static_cast<int> (referenced.size ()) == n)
+  std::vector<bool> on_face (static_cast<std::size_t> (n), surface.isPointCloud ());
+  for (int f = 0; f < surface.numFaces (); ++f)
+    for (int c = 0; c < 3; ++c)
+      on_face[static_cast<std::size_t> (surface.faces (f, c))] = true;
+  if (std::find (on_face.begin (), on_face.end (), false) == on_face.end ())
     return inputsOfReferencedVertices (surface, o, timings);
 
   // Isolated vertices (kept by validation so that indices match the file) have no area: left
   // in, each would add a zero eigenvalue with an eigenvector on that one vertex and shift every
   // spectral channel. The inputs are computed without them; each takes its nearest mesh vertex's.
-  Surface faces_only;
-  faces_only.origin = surface.origin;
-  faces_only.vertices.resize (static_cast<Eigen::Index> (referenced.size ()), 3);
-  for (std::size_t k = 0; k < referenced.size (); ++k)
-    faces_only.vertices.row (static_cast<Eigen::Index> (k)) = surface.vertices.row (referenced[k]);
-  faces_only.faces = surface.faces;
-  for (Eigen::Index f = 0; f < faces_only.faces.rows (); ++f)
-    for (int c = 0; c < 3; ++c)
-      faces_only.faces (f, c) = compact[static_cast<std::size_t> (surface.faces (f, c))];
+  Surface faces_only = surface;
+  faces_only.original_index.clear (); // so that keepVertices maps to this surface's indices
+  keepVertices (faces_only, on_face);
+  const std::vector<int>& referenced = faces_only.original_index;
   const ShapeInputs part = inputsOfReferencedVertices (faces_only, o, timings);
 
-  std::vector<int> source (static_cast<std::size_t> (n)); // row of `part` each vertex takes
-  for (int i = 0; i < n; ++i)
-  {
-    int& row = source[static_cast<std::size_t> (i)];
-    row = compact[static_cast<std::size_t> (i)];
-    if (row >= 0)
-      continue;
-    double best = std::numeric_limits<double>::infinity ();
-    for (std::size_t k = 0; k < referenced.size (); ++k)
-    {
-      const double d = (surface.vertices.row (referenced[k]) - surface.vertices.row (i)).squaredNorm ();
-      if (d < best)
-      {
-        best = d;
-        row = static_cast<int> (k);
-      }
-    }
-  }
   ShapeInputs in;
   in.features.resize (n, part.features.cols ());
   in.ungroup.centres.resize (n, part.ungroup.centres.cols ());
   in.ungroup.weights.resize (n, part.ungroup.weights.cols ());
+  int row = 0; // row of `part` for vertex i: its own, or its nearest mesh vertex's
   for (int i = 0; i < n; ++i)
   {
-    const int row = source[static_cast<std::size_t> (i)];
+    if (on_face[static_cast<std::size_t> (i)])
+      row = static_cast<int> (std::lower_bound (referenced.begin (), referenced.end (), i) - referenced.begin ());
+    else
+      (faces_only.vertices.rowwise () - surface.vertices.row (i)).rowwise ().squaredNorm ().minCoeff (&row);
     in.features.row (i) = part.features.row (row);
     in.ungroup.centres.row (i) = part.ungroup.centres.row (row);
     in.ungroup.weights.row (i) = part.ungroup.weights.row (row);
