@@ -28,6 +28,7 @@ add_library(pcl_sgsoft SHARED
   src/field/correspondence_field.cpp
   src/train/training_data.cpp
   src/train/input_cache.cpp
+  src/train/mapped_set.cpp
   src/train/synthetic_set.cpp
   src/train/train_config.cpp
   src/train/trainer.cpp

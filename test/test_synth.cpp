@@ -158,6 +158,43 @@ TEST (Augmentation, TracedAnchorsStayCloseToTheirVertices)
   EXPECT_TRUE (resampleToPointCloud (start, 2000, rng).surface.isPointCloud ());
 }
 
+/** Mean over faces of longest / shortest edge. */
+double
+meanEdgeRatio (const Surface& s)
+{
+  double sum = 0;
+  for (int f = 0; f < s.numFaces (); ++f)
+  {
+    double lo = 1e300, hi = 0;
+    for (int c = 0; c < 3; ++c)
+    {
+      const double e = (s.vertices.row (s.faces (f, c)) - s.vertices.row (s.faces (f, (c + 1) % 3))).norm ();
+      lo = std::min (lo, e);
+      hi = std::max (hi, e);
+    }
+    sum += hi / lo;
+  }
+  return sum / s.numFaces ();
+}
+
+TEST (Augmentation, AnisotropicRemeshingStretchesTrianglesAndKeepsSurfaceAndAnchors)
+{
+  const Surface shape = sgsoft_test::makeBumpyShape (3000);
+  const AnchoredSurface start = anchorToItself (shape);
+  std::mt19937_64 rng (5);
+  const AnchoredSurface iso = remeshIsotropic (start, 0.02);
+  const AnchoredSurface aniso = remeshAnisotropic (start, 0.02, 3.0, 0.5, rng);
+  ASSERT_EQ (static_cast<int> (aniso.anchors.size ()), aniso.surface.numVertices ());
+  EXPECT_GT (meanEdgeRatio (aniso.surface), 1.5 * meanEdgeRatio (iso.surface)) << "triangles are elongated";
+  // Mapped back, the remeshed surface is the same surface: its area and its anchors' positions.
+  EXPECT_NEAR (totalArea (aniso.surface), totalArea (shape), 0.03 * totalArea (shape));
+  const auto d = anchorDisplacements (start, aniso);
+  EXPECT_LT (std::accumulate (d.begin (), d.end (), 0.0) / d.size (), 0.03);
+  EXPECT_NO_THROW (makeGeodesicSolver (aniso.surface));
+  EXPECT_THROW (remeshAnisotropic (start, 0.02, 0.5, 0.5, rng), std::invalid_argument);
+  EXPECT_THROW (remeshAnisotropic (start, 0.02, 2.0, 1.0, rng), std::invalid_argument);
+}
+
 TEST (Augmentation, CutsKeepOnePieceAndAnchorsAndRigidMotionsKeepAnchors)
 {
   const Surface shape = sgsoft_test::makeBumpyShape (3000);

@@ -3,10 +3,12 @@
 #include "support/tiny_benchmark.h"
 
 #include <pcl_sgsoft/model/sgsoft_model.h>
+#include <pcl_sgsoft/train/mapped_set.h>
 #include <pcl_sgsoft/train/trainer.h>
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 using namespace pcl::sgsoft;
@@ -116,5 +118,72 @@ TEST (Training, TestShapesAreRefused)
   catch (const std::exception& e)
   {
     EXPECT_NE (std::string (e.what ()).find ("test shape"), std::string::npos) << e.what ();
+  }
+}
+
+TEST (MappedSet, TemplateMapsAreReadCheckedAndFiltered)
+{
+  const std::string dir = sgsoft_test::freshDirectory ("template_map");
+  sgsoft_test::writeText (dir + "/ok.map", "3\n1\n-1\n0\n");
+  EXPECT_EQ (readTemplateMap (dir + "/ok.map", 4, 4), (std::vector<int>{3, 1, -1, 0}));
+  auto errorOf = [&] (const std::string& text, int source, int target) {
+    sgsoft_test::writeText (dir + "/bad.map", text);
+    try
+    {
+      readTemplateMap (dir + "/bad.map", source, target);
+    }
+    catch (const std::exception& e)
+    {
+      return std::string (e.what ());
+    }
+    return std::string ("no error");
+  };
+  EXPECT_NE (errorOf ("0\n1\n", 3, 4).find ("2 lines"), std::string::npos);
+  EXPECT_NE (errorOf ("0\n9\n", 2, 4).find ("outside"), std::string::npos);
+  EXPECT_NE (errorOf ("0\nx\n", 2, 4).find ("line 2"), std::string::npos);
+  EXPECT_THROW (readTemplateMap (dir + "/missing.map", 2, 2), std::runtime_error);
+
+  // Four points on a line, 1 apart; the mirror is i -> 3 - i on both sides.
+  DistanceMatrix d (4, 4);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      d (i, j) = static_cast<float> (std::abs (i - j));
+  const std::vector<int> mirror{3, 2, 1, 0};
+  EXPECT_DOUBLE_EQ (mirrorInconsistency ({0, 1, 2, 3}, mirror, mirror, d, 1.0), 0.0);
+  EXPECT_DOUBLE_EQ (mirrorInconsistency ({0, 1, 2, 3}, mirror, mirror, d, 2.0), 0.0);
+  // Vertex 0 sent to the other end (a left-right swap there): x = 0 and x = 3 are off by 3.
+  EXPECT_DOUBLE_EQ (mirrorInconsistency ({3, 1, 2, 3}, mirror, mirror, d, 1.0), 1.5);
+
+  std::vector<int> map{0, 1, 2, 3};
+  const std::vector<int> inverse{0, 3, 2, 1}; // 1 and 3 come back 2 away
+  EXPECT_EQ (keepCycleConsistent (map, inverse, d, 1.0), 2);
+  EXPECT_EQ (map, (std::vector<int>{0, -1, 2, -1}));
+}
+
+TEST (MappedSet, ConfigNeedsEveryFieldAndARegisteredRun)
+{
+  const std::string dir = sgsoft_test::freshDirectory ("mapped_config");
+  const std::string base = R"({"output": "m.sgsoft", "checkpoint_dir": "c", "data": {"dataset": "d", "template": "t", "train": ["a"], )";
+  const std::string full = R"("makehuman_onto_template": {"makehuman": "mh", "set_dir": "s", "cache_dir": "k", "template_map": "m.map", "fraction": 0.3}}})";
+  sgsoft_test::writeText (dir + "/ok.json", base + full);
+  const TrainConfig c = loadTrainConfig (dir + "/ok.json");
+  EXPECT_EQ (c.mapped_set.template_map, "m.map");
+  EXPECT_DOUBLE_EQ (c.mapped_set.fraction, 0.3);
+  EXPECT_TRUE (c.mapped_set.inverse_map.empty ());
+  sgsoft_test::writeText (dir + "/no_map.json", base + R"("makehuman_onto_template": {"makehuman": "mh", "set_dir": "s", "cache_dir": "k"}}})");
+  EXPECT_THROW (loadTrainConfig (dir + "/no_map.json"), std::runtime_error);
+  sgsoft_test::writeText (dir + "/bad_fraction.json", base + R"("makehuman_onto_template": {"makehuman": "mh", "set_dir": "s", "cache_dir": "k", "template_map": "m", "fraction": 1.0}}})");
+  EXPECT_THROW (loadTrainConfig (dir + "/bad_fraction.json"), std::runtime_error);
+  std::string synthetic = base + full;
+  synthetic.replace (synthetic.find ("\"dataset\""), 0, R"("source": "makehuman", "makehuman": "mh", "set_dir": "s", )");
+  sgsoft_test::writeText (dir + "/synthetic.json", synthetic);
+  try
+  {
+    loadTrainConfig (dir + "/synthetic.json");
+    FAIL () << "a synthetic run cannot take a mapped set";
+  }
+  catch (const std::exception& e)
+  {
+    EXPECT_NE (std::string (e.what ()).find ("registered-set runs"), std::string::npos) << e.what ();
   }
 }

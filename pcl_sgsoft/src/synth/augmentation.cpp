@@ -180,6 +180,85 @@ remeshIsotropic (const AnchoredSurface& in, double edge_length, int iterations)
   return tracedResult (mesh, in, "isotropic remeshing");
 }
 
+namespace {
+
+/** The invertible warp of remeshAnisotropic(): u -> u + a sin(w u) / w along \a warp_axis (u in
+ * units of \a length from \a centre; monotone since a < 1), then a stretch along \a stretch_axis. */
+struct SpaceWarp
+{
+  Eigen::RowVector3d centre, warp_axis, stretch_axis;
+  double length = 1, amplitude = 0, frequency = 1, stretch = 1;
+
+  Points
+  forward (const Points& p) const
+  {
+    Points out = p;
+    for (Eigen::Index i = 0; i < p.rows (); ++i)
+    {
+      const double u = (p.row (i) - centre).dot (warp_axis) / length;
+      out.row (i) += length * amplitude * std::sin (frequency * u) / frequency * warp_axis;
+      out.row (i) += (stretch - 1.0) * (out.row (i) - centre).dot (stretch_axis) * stretch_axis;
+    }
+    return out;
+  }
+
+  Points
+  inverse (const Points& p) const
+  {
+    Points out = p;
+    for (Eigen::Index i = 0; i < p.rows (); ++i)
+    {
+      out.row (i) += (1.0 / stretch - 1.0) * (p.row (i) - centre).dot (stretch_axis) * stretch_axis;
+      // Newton on g(u) = u + a sin(w u) / w = v; g' >= 1 - a > 0, so it converges from u = v.
+      const double v = (out.row (i) - centre).dot (warp_axis) / length;
+      double u = v;
+      for (int it = 0; it < 30; ++it)
+      {
+        const double step = (u + amplitude * std::sin (frequency * u) / frequency - v) / (1.0 + amplitude * std::cos (frequency * u));
+        u -= step;
+        if (std::abs (step) < 1e-12)
+          break;
+      }
+      out.row (i) += length * (u - v) * warp_axis;
+    }
+    return out;
+  }
+};
+
+Eigen::RowVector3d
+randomDirection (std::mt19937_64& rng)
+{
+  std::normal_distribution<double> g (0.0, 1.0);
+  return Eigen::RowVector3d (g (rng), g (rng), g (rng)).normalized ();
+}
+
+} // namespace
+
+AnchoredSurface
+remeshAnisotropic (const AnchoredSurface& in, double edge_length, double stretch, double density_variation,
+                   std::mt19937_64& rng)
+{
+  if (!(stretch >= 1.0) || !(density_variation >= 0.0 && density_variation < 1.0))
+    throw std::invalid_argument ("remeshAnisotropic: stretch must be >= 1 and density_variation in [0, 1)");
+  std::uniform_real_distribution<double> u (0.0, 1.0);
+  SpaceWarp warp;
+  warp.length = scaleOf (in.surface);
+  warp.centre = in.surface.vertices.colwise ().mean ();
+  warp.warp_axis = randomDirection (rng);
+  warp.stretch_axis = randomDirection (rng);
+  warp.amplitude = density_variation;
+  warp.frequency = 2.0 * M_PI / (0.3 + 0.4 * u (rng)); // wavelength 0.3-0.7 sqrt(area): a limb to half a body
+  warp.stretch = stretch;
+  AnchoredSurface warped = in;
+  warped.surface.vertices = warp.forward (in.surface.vertices);
+  CgalMesh mesh = toCgalMesh (warped.surface);
+  PMP::isotropic_remeshing (faces (mesh), edge_length * scaleOf (warped.surface), mesh,
+                            CGAL::parameters::number_of_iterations (3));
+  AnchoredSurface out = tracedResult (mesh, warped, "anisotropic remeshing");
+  out.surface.vertices = warp.inverse (out.surface.vertices);
+  return out;
+}
+
 AnchoredSurface
 decimate (const AnchoredSurface& in, int target_vertices)
 {

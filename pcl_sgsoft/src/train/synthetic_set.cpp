@@ -23,7 +23,7 @@ namespace pcl {
 namespace sgsoft {
 namespace {
 
-constexpr int kVariantKinds = 10;
+constexpr int kVariantKinds = 12;
 
 /** Isotropic Gaussian noise of \a sigma (absolute units) on every point, as a scanner adds. */
 AnchoredSurface
@@ -57,7 +57,15 @@ makeVariant (const AnchoredSurface& body, int k, std::mt19937_64& rng)
   case 6: return cutGeodesicBall (remeshed (0.015, 0.02), 0.08 + 0.08 * u (rng), rng);
   case 7: return remeshed (0.02, 0.025);
   case 8: return decimate (remeshed (0.011, 0.013), static_cast<int> (3500 + 2500 * u (rng)));
-  default: return rotateAndScale (remeshed (0.015, 0.02), 0.1, rng);
+  case 9: return rotateAndScale (remeshed (0.015, 0.02), 0.1, rng);
+  // Stretched triangles and uneven density, as in FAUST_a (added after the first ten kinds,
+  // so sets built with variants <= 10 keep their files).
+  default:
+  {
+    // Named draws: the order of evaluation of function arguments is unspecified.
+    const double edge = 0.015 + 0.007 * u (rng), stretch = 1.8 + 1.7 * u (rng), variation = 0.3 + 0.4 * u (rng);
+    return remeshAnisotropic (body, edge, stretch, variation, rng);
+  }
   }
 }
 
@@ -83,6 +91,20 @@ readAnchors (const std::string& path)
   return a;
 }
 
+AnchoredShape
+loadAnchoredShape (const SyntheticShapeFile& f, const ShapeInputOptions& input_options, const std::string& cache_dir)
+{
+  AnchoredShape s;
+  s.name = f.name;
+  const Surface surface = loadSurface (f.mesh_path);
+  s.inputs = cachedShapeInputs (f.mesh_path, surface, input_options, cache_dir);
+  s.anchor = readAnchors (f.anchors_path);
+  if (static_cast<int> (s.anchor.size ()) != surface.numVertices ())
+    throw std::runtime_error (f.anchors_path + ": " + std::to_string (s.anchor.size ()) + " anchors for " +
+                              std::to_string (surface.numVertices ()) + " vertices (delete the shape to rebuild it)");
+  return s;
+}
+
 } // namespace
 
 std::string
@@ -91,7 +113,8 @@ variantKind (int k)
   static const char* kinds[kVariantKinds] = {
       "isotropic remeshing", "decimation", "noisy point cloud", "remeshing + plane cut + jitter", "decimation + jitter",
       "noisy partial point cloud (plane cut)", "remeshing + geodesic-ball cut", "coarse remeshing",
-      "fine remeshing + decimation", "remeshing + rotation and anisotropic scaling"};
+      "fine remeshing + decimation", "remeshing + rotation and anisotropic scaling",
+      "anisotropic remeshing (stretched triangles, uneven density)", "anisotropic remeshing (stretched triangles, uneven density)"};
   return kinds[k % kVariantKinds];
 }
 
@@ -201,19 +224,31 @@ loadSyntheticSet (const SyntheticSetOptions& o, const ShapeInputOptions& input_o
   if (validation)
     validation->clear ();
   for (const auto& f : files)
+    if (!f.validation || validation)
+      (f.validation ? *validation : shapes).push_back (loadAnchoredShape (f, input_options, common.cache_dir));
+}
+
+std::vector<AnchoredShape>
+loadSyntheticShapesOnto (const SyntheticSetOptions& o, const ShapeInputOptions& input_options,
+                         const std::string& cache_dir, const std::vector<int>& template_map)
+{
+  const auto files = buildSyntheticSet (o, &input_options, cache_dir);
+  const HumanTemplate h = loadHumanTemplate (o.directory);
+  if (template_map.size () != h.body_vertex.size ())
+    throw std::runtime_error ("template map has " + std::to_string (template_map.size ()) + " entries, the synthetic set's template " +
+                              std::to_string (h.body_vertex.size ()) + " vertices");
+  std::vector<AnchoredShape> out;
+  for (const auto& f : files)
   {
-    if (f.validation && !validation)
+    if (f.validation)
       continue;
-    AnchoredShape s;
-    s.name = f.name;
-    const Surface surface = loadSurface (f.mesh_path);
-    s.inputs = cachedShapeInputs (f.mesh_path, surface, input_options, common.cache_dir);
-    s.anchor = readAnchors (f.anchors_path);
-    if (static_cast<int> (s.anchor.size ()) != surface.numVertices ())
-      throw std::runtime_error (f.anchors_path + ": " + std::to_string (s.anchor.size ()) + " anchors for " +
-                                std::to_string (surface.numVertices ()) + " vertices (delete the shape to rebuild it)");
-    (f.validation ? *validation : shapes).push_back (std::move (s));
+    AnchoredShape s = loadAnchoredShape (f, input_options, cache_dir);
+    for (int& a : s.anchor)
+      if (a >= 0)
+        a = template_map[static_cast<std::size_t> (a)];
+    out.push_back (std::move (s));
   }
+  return out;
 }
 
 } // namespace sgsoft

@@ -102,13 +102,17 @@ loadTrainConfig (const std::string& path)
       if (source != "registered" && source != "makehuman")
         throw std::runtime_error ("data.source must be \"registered\" or \"makehuman\"");
       c.synthetic = source == "makehuman";
-      get (d, "makehuman", c.synthetic_set.makehuman_dir);
-      get (d, "set_dir", c.synthetic_set.directory);
-      get (d, "bodies", c.synthetic_set.bodies);
-      get (d, "variants", c.synthetic_set.variants);
-      get (d, "validation_bodies", c.synthetic_set.validation_bodies);
-      get (d, "template_vertices", c.synthetic_set.template_vertices);
-      get (d, "set_seed", c.synthetic_set.seed);
+      // The same keys describe the zero-shot set (in data) and a mapped set (in data.makehuman_onto_template).
+      auto syntheticSet = [&] (const nlohmann::json& o, SyntheticSetOptions& set) {
+        get (o, "makehuman", set.makehuman_dir);
+        get (o, "set_dir", set.directory);
+        get (o, "bodies", set.bodies);
+        get (o, "variants", set.variants);
+        get (o, "validation_bodies", set.validation_bodies);
+        get (o, "template_vertices", set.template_vertices);
+        get (o, "set_seed", set.seed);
+      };
+      syntheticSet (d, c.synthetic_set);
       get (d, "dataset", c.data.dataset);
       get (d, "template", c.data.template_shape);
       get (d, "parts", c.data.parts);
@@ -127,6 +131,21 @@ loadTrainConfig (const std::string& path)
       };
       range ("remesh_edge", c.data.remesh_edge_min, c.data.remesh_edge_max, 1.0);
       range ("decimate_keep", c.data.decimate_keep_min, c.data.decimate_keep_max, 1.0);
+      if (d.contains ("makehuman_onto_template"))
+      {
+        const auto& m = d["makehuman_onto_template"];
+        auto& ms = c.mapped_set;
+        syntheticSet (m, ms.set);
+        get (m, "cache_dir", ms.cache_dir);
+        get (m, "template_map", ms.template_map);
+        get (m, "fraction", ms.fraction);
+        get (m, "inverse_map", ms.inverse_map);
+        get (m, "cycle_radius", ms.cycle_radius);
+        field_name = "makehuman_onto_template";
+        if (ms.set.makehuman_dir.empty () || ms.set.directory.empty () || ms.template_map.empty () || ms.cache_dir.empty () ||
+            ms.set.bodies < 1 || ms.set.variants < 1 || !(ms.fraction > 0 && ms.fraction < 1))
+          throw std::runtime_error ("needs makehuman, set_dir, cache_dir, template_map, bodies >= 1, variants >= 1 and 0 < fraction < 1");
+      }
       std::vector<std::string> train, validation;
       get (d, "train", train);
       get (d, "validation", validation);
@@ -153,6 +172,8 @@ loadTrainConfig (const std::string& path)
     throw std::runtime_error (path + ": field '" + field_name + "': " + e.what ());
   }
   c.model.parts = c.data.parts;
+  if (c.synthetic && !c.mapped_set.template_map.empty ())
+    throw std::runtime_error (path + ": data.makehuman_onto_template is for registered-set runs (data.source \"registered\")");
   if (c.synthetic)
   {
     if (c.synthetic_set.makehuman_dir.empty () || c.synthetic_set.directory.empty () || c.synthetic_set.bodies < 1 ||

@@ -2,6 +2,7 @@
 #include "../model/threading.h"
 
 #include <pcl_sgsoft/registration/descriptor_matching.h>
+#include <pcl_sgsoft/train/mapped_set.h>
 #include <pcl_sgsoft/train/trainer.h>
 
 #include <nlohmann/json.hpp>
@@ -12,6 +13,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
+#include <iterator>
 #include <iostream>
 #include <random>
 
@@ -194,13 +196,24 @@ trainModel (const TrainConfig& c, bool restart)
     loadSyntheticSet (c.synthetic_set, c.model.inputs, c.data, tmpl, train, &val);
   else
     loadRegisteredSet (c.data, c.model.inputs, tmpl, train, c.validation_shapes, &val);
+  // Shapes from mapped_begin on are synthetic ones carried onto the registered template; steps draw
+  // them with probability mapped_set.fraction, whatever the sizes of the two pools.
+  const std::size_t mapped_begin = train.size ();
+  if (!c.mapped_set.template_map.empty ())
+  {
+    auto mapped = loadMappedSet (c.mapped_set, c.model.inputs, tmpl);
+    std::move (mapped.begin (), mapped.end (), std::back_inserter (train));
+  }
   std::cerr << "template " << tmpl.name << ": " << tmpl.surface.numVertices () << " vertices, " << tmpl.parts.count ()
             << " parts, field " << tmpl.field.weights.nonZeros () << " non-zeros; " << train.size () << " training and "
             << val.size () << " validation shapes\n";
 
   std::vector<InputTensors> train_t, val_t;
-  for (const auto& s : train)
+  for (auto& s : train)
+  {
     train_t.push_back (toTensors (s.inputs));
+    s.inputs = ShapeInputs (); // the tensors hold them from here on: half the memory of a large set
+  }
   for (const auto& s : val)
     val_t.push_back (toTensors (s.inputs));
   const InputTensors tmpl_t = toTensors (tmpl.inputs);
@@ -214,14 +227,22 @@ trainModel (const TrainConfig& c, bool restart)
   SGSoftModel model (c.model, c.seed);
   auto& net = model.impl ().network;
   {
-    // Input standardisation from the training shapes.
-    std::vector<torch::Tensor> all;
-    for (const auto& t : train_t)
-      all.push_back (t.features);
-    const auto f = torch::cat (all, 0);
+    // Input standardisation from the training shapes, accumulated shape by shape in double
+    // (concatenating every vertex of a 2500-shape set first would take 4 GB).
     torch::NoGradGuard no_grad;
-    net->input_mean.copy_ (f.mean (0));
-    net->input_std.copy_ (f.std (0).clamp_min (1e-6));
+    torch::Tensor sum, sum_sq;
+    double count = 0;
+    for (const auto& t : train_t)
+    {
+      const auto f = t.features.to (torch::kDouble);
+      sum = sum.defined () ? sum + f.sum (0) : f.sum (0);
+      sum_sq = sum_sq.defined () ? sum_sq + f.square ().sum (0) : f.square ().sum (0);
+      count += static_cast<double> (f.size (0));
+    }
+    const auto mean = sum / count;
+    const auto variance = ((sum_sq - count * mean.square ()) / std::max (1.0, count - 1.0)).clamp_min (0.0);
+    net->input_mean.copy_ (mean.to (torch::kFloat));
+    net->input_std.copy_ (variance.sqrt ().to (torch::kFloat).clamp_min (1e-6));
   }
   torch::optim::AdamW optimizer (net->parameters (), torch::optim::AdamWOptions (c.lr).weight_decay (c.weight_decay));
 
@@ -266,7 +287,13 @@ trainModel (const TrainConfig& c, bool restart)
   {
     // Each step draws from its own seeded generator, so a resumed run repeats the same steps.
     std::mt19937_64 rng (c.seed * 1000003ull + static_cast<std::uint64_t> (step));
-    const std::size_t s = rng () % train.size ();
+    std::size_t s = 0;
+    if (mapped_begin < train.size () && mapped_begin > 0)
+      s = std::uniform_real_distribution<double> (0.0, 1.0) (rng) < c.mapped_set.fraction
+              ? mapped_begin + rng () % (train.size () - mapped_begin)
+              : rng () % mapped_begin;
+    else
+      s = rng () % train.size ();
     std::vector<int> anchored;
     for (std::size_t v = 0; v < train[s].anchor.size (); ++v)
       if (train[s].anchor[v] >= 0)

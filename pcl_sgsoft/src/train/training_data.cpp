@@ -49,10 +49,19 @@ cachedVariant (const std::string& mesh_path, const Surface& surface, int k, cons
   std::mt19937_64 rng (key);
   std::uniform_real_distribution<double> u (0.0, 1.0);
   const AnchoredSurface start = anchorToItself (surface);
-  const AnchoredSurface v =
-      k % 2 == 0 ? remeshIsotropic (start, o.remesh_edge_min + (o.remesh_edge_max - o.remesh_edge_min) * u (rng))
-                 : decimate (start, static_cast<int> (surface.numVertices () *
-                                                      (o.decimate_keep_min + (o.decimate_keep_max - o.decimate_keep_min) * u (rng))));
+  // The first draw of each kind is the one earlier versions made, so cached variants stay valid.
+  auto edge = [&] () { return o.remesh_edge_min + (o.remesh_edge_max - o.remesh_edge_min) * u (rng); };
+  AnchoredSurface v;
+  if (k % 3 == 0)
+    v = remeshIsotropic (start, edge ());
+  else if (k % 3 == 1)
+    v = decimate (start, static_cast<int> (surface.numVertices () *
+                                           (o.decimate_keep_min + (o.decimate_keep_max - o.decimate_keep_min) * u (rng))));
+  else
+  {
+    const double e = edge (), stretch = 1.8 + 1.7 * u (rng), variation = 0.3 + 0.4 * u (rng);
+    v = remeshAnisotropic (start, e, stretch, variation, rng);
+  }
   saveOff (off + ".part", v.surface);
   {
     std::ofstream out (anchors + ".part");

@@ -34,6 +34,17 @@ anchorToItself (const Surface& surface);
 AnchoredSurface
 remeshIsotropic (const AnchoredSurface& in, double edge_length, int iterations = 3);
 
+/** \brief Anisotropic remeshing with uneven density, as in the FAUST_a / SCAPE_a benchmarks.
+ *
+ * The surface is warped by an invertible map (a stretch by \a stretch along a random direction,
+ * after a monotone sinusoidal warp along another one whose slope varies in
+ * [1 - density_variation, 1 + density_variation]), remeshed isotropically there to
+ * \a edge_length (units of sqrt(area) of the warped surface), and mapped back: triangles come
+ * out about \a stretch times longer across the stretch direction than along it, and the
+ * vertex density varies along the warp direction. Anchors are traced in the warped space. */
+AnchoredSurface
+remeshAnisotropic (const AnchoredSurface& in, double edge_length, double stretch, double density_variation,
+                   std::mt19937_64& rng);
 /** \brief CGAL edge-collapse decimation down to about \a target_vertices vertices. */
 AnchoredSurface
 decimate (const AnchoredSurface& in, int target_vertices);

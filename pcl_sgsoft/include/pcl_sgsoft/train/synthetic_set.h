@@ -20,16 +20,17 @@ struct SyntheticSetOptions
   std::string makehuman_dir; ///< the MakeHuman data folder
   std::string directory;     ///< where the template and the shapes are written (resumable)
   int bodies = 200;          ///< random base shapes (shape and pose)
-  int variants = 10;         ///< topological variants of each body (see variantKind())
+  int variants = 12;         ///< topological variants of each body (see variantKind())
   int validation_bodies = 0; ///< further bodies, generated the same way, held back for validation
   int template_vertices = 5000;
   std::uint64_t seed = 1;
 };
 
-/** \brief What variant \a k of a body is. Variants cycle through ten kinds: isotropic
+/** \brief What variant \a k of a body is. Variants cycle through twelve kinds: isotropic
  * remeshing, decimation, a noisy point cloud, remeshing with a plane cut and jitter,
  * decimation with jitter, a noisy partial point cloud, a geodesic-ball cut, a coarse
- * remeshing, remeshing then decimation (uneven triangles), rotation with anisotropic scaling. */
+ * remeshing, remeshing then decimation (uneven triangles), rotation with anisotropic scaling,
+ * and twice anisotropic remeshing (stretched triangles, uneven density, see remeshAnisotropic()). */
 std::string
 variantKind (int k);
 
@@ -52,6 +53,15 @@ void
 loadSyntheticSet (const SyntheticSetOptions& options, const ShapeInputOptions& input_options,
                   const RegisteredSetOptions& common, TrainingTemplate& tmpl, std::vector<AnchoredShape>& shapes,
                   std::vector<AnchoredShape>* validation);
+
+/** \brief The training (not validation) shapes of a synthetic set with their anchors carried onto
+ * another template: a shape vertex anchored to MakeHuman template vertex a gets
+ * \a template_map[a] (-1 stays unanchored). This is how MakeHuman bodies join a model trained
+ * against a registered template (see TrainConfig::mapped_set). Inputs come from \a cache_dir.
+ * \throws std::runtime_error when the map does not cover the set's template. */
+std::vector<AnchoredShape>
+loadSyntheticShapesOnto (const SyntheticSetOptions& options, const ShapeInputOptions& input_options,
+                         const std::string& cache_dir, const std::vector<int>& template_map);
 
 } // namespace sgsoft
 } // namespace pcl

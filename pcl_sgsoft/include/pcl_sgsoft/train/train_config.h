@@ -21,6 +21,21 @@ enum class CorrespondenceLoss
   Mse   ///< squared error between softmax(A / tau) and S~ ("MSE instead of contrastive")
 };
 
+/** \brief Synthetic MakeHuman shapes added to a registered-set run, their anchors carried onto the
+ * registered template through a fixed template-to-template map (data.makehuman_onto_template). */
+struct MappedSetOptions
+{
+  SyntheticSetOptions set;
+  std::string cache_dir;    ///< inputs of the synthetic shapes (may be the zero-shot run's cache)
+  std::string template_map; ///< one registered-template vertex (0-based) per line, per synthetic-template vertex; empty = none
+  /** \brief Optional map the other way (registered template -> synthetic template). When given, a
+   * synthetic-template vertex keeps its anchor only if going there and back lands within
+   * cycle_radius (units of sqrt(area) of the synthetic template) of where it started. */
+  std::string inverse_map;
+  double cycle_radius = 0.05;
+  double fraction = 0.5;    ///< share of training steps that draw a synthetic shape
+};
+
 /** \brief A training run. Paths are relative to the working directory. */
 struct TrainConfig
 {
@@ -31,6 +46,7 @@ struct TrainConfig
   RegisteredSetOptions data;   ///< training shapes, template, field settings (and the cache for both sources)
   bool synthetic = false;      ///< data.source "makehuman": train on the synthetic set instead of a registered set
   SyntheticSetOptions synthetic_set;
+  MappedSetOptions mapped_set; ///< registered runs only
   std::vector<std::string> validation_shapes; ///< held-back training shapes, scored against the template
   ModelConfig model;
   int steps = 20000;

@@ -47,7 +47,8 @@ struct RegisteredSetOptions
   double midline_radius = 0.05;        ///< in units of sqrt(area): a centre this close to its mirror is midline
   CorrespondenceFieldOptions field;
   /** \brief Extra copies of each training shape with another triangulation (anchors traced),
-   * alternating CGAL isotropic remeshing and edge-collapse decimation. 0 = none. */
+   * cycling through CGAL isotropic remeshing, edge-collapse decimation and anisotropic
+   * remeshing (remeshAnisotropic()). 0 = none. */
   int remeshed_variants = 0;
   double remesh_edge_min = 0.011, remesh_edge_max = 0.02; ///< isotropic edge length, units of sqrt(area)
   double decimate_keep_min = 0.6, decimate_keep_max = 0.95; ///< fraction of vertices decimation keeps
