@@ -28,7 +28,7 @@ set(SGSOFT_DEFAULT_MAKEHUMAN_DIR "${CMAKE_SOURCE_DIR}/../shared/data/MakeHuman" 
 
 # The model the apps and pcl::SGSoftFeatureEstimation use when none is named: the one that
 # scores better on FAUST_a and TOSCA humans (see docs/BENCHMARKS.md).
-set(SGSOFT_DEFAULT_MODEL "zero_shot.sgsoft" CACHE STRING "File name (in models/) of the default model")
+set(SGSOFT_DEFAULT_MODEL "human.sgsoft" CACHE STRING "File name (in models/) of the default model")
 
 add_subdirectory(pcl_sgsoft)
 if(SGSOFT_BUILD_APPS)

@@ -2,6 +2,11 @@
 // trains an SGSoft model (see configs/). --data replaces data.dataset; --out puts the
 // model (OUT/model.sgsoft) and checkpoints (OUT/checkpoints) under one folder.
 // A killed run resumes from its checkpoint directory when started again with the same command.
+// sgsoft_train CONFIG.json --validate MODEL.sgsoft: the validation error of a model file on the
+// run's held-back training material.
+// sgsoft_train --average OUT.sgsoft A.sgsoft B.sgsoft ...: writes the parameter-wise mean of
+// models of one configuration (checkpoint averaging).
+#include <pcl_sgsoft/model/sgsoft_model.h>
 #include <pcl_sgsoft/train/trainer.h>
 
 #include <pcl/console/print.h>
@@ -14,12 +19,39 @@ main (int argc, char** argv)
   pcl::console::setVerbosityLevel (pcl::console::L_ERROR);
   if (argc < 2 || std::string (argv[1]) == "--help" || std::string (argv[1]) == "-h")
   {
-    std::cerr << "usage: sgsoft_train CONFIG.json [--restart] [--steps N] [--stop-after N] [--cache DIR] [--data DIR] [--out DIR]\n";
+    std::cerr << "usage: sgsoft_train CONFIG.json [--restart] [--steps N] [--stop-after N] [--cache DIR] [--data DIR] [--out DIR]\n"
+                 "       sgsoft_train CONFIG.json --validate MODEL.sgsoft\n"
+                 "       sgsoft_train --average OUT.sgsoft A.sgsoft B.sgsoft ...\n";
     return argc < 2 ? 2 : 0;
   }
   try
   {
+    if (std::string (argv[1]) == "--average")
+    {
+      if (argc < 5)
+        throw std::invalid_argument ("--average needs OUT.sgsoft and at least two models");
+      std::vector<pcl::sgsoft::SGSoftModel::ConstPtr> models;
+      std::string sources;
+      for (int i = 3; i < argc; ++i)
+      {
+        models.push_back (pcl::sgsoft::SGSoftModel::load (argv[i]));
+        sources += std::string (sources.empty () ? "" : ", ") + "\"" + argv[i] + "\"";
+      }
+      const auto averaged = pcl::sgsoft::SGSoftModel::average (models);
+      averaged->metadata = "{\"averaged_from\": [" + sources + "]}";
+      averaged->save (argv[2]);
+      std::cout << "model: " << argv[2] << " (mean of " << models.size () << " models)\n";
+      return 0;
+    }
     auto config = pcl::sgsoft::loadTrainConfig (argv[1]);
+    if (argc == 4 && std::string (argv[2]) == "--validate")
+    {
+      if (config.data.cache_dir.empty ())
+        config.data.cache_dir = SGSOFT_DEFAULT_CACHE_DIR;
+      const auto model = pcl::sgsoft::SGSoftModel::load (argv[3]);
+      std::cout << "validation error x100 " << 100.0 * pcl::sgsoft::validateModel (config, *model) << " (" << argv[3] << ")\n";
+      return 0;
+    }
     bool restart = false;
     for (int i = 2; i < argc; ++i)
     {

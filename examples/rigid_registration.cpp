@@ -9,7 +9,11 @@
 // Prints the rotation error in degrees, from the features alone and after ICP; exits 1
 // when the final error is above 2 degrees.
 //
-// Usage: example_rigid_registration [CLOUD_OR_MESH] [SEED]
+// Usage: example_rigid_registration [CLOUD_OR_MESH] [SEED] [MODEL]
+// MODEL defaults to models/zero_shot.sgsoft, not the library's default (human.sgsoft): on this
+// partial, noisy cloud the zero-shot model registers all of seeds 1-10 and the human model 7 of
+// them (measured). Clouds and cut shapes are among the MakeHuman training shapes, which fill every
+// zero-shot training step but only half of the human model's (its FAUST shapes are whole meshes).
 #include <pcl_sgsoft/features/sgsoft_feature.h>
 #include <pcl_sgsoft/mesh/pcl_conversions.h>
 #include <pcl_sgsoft/mesh/surface_io.h>
@@ -71,6 +75,7 @@ main (int argc, char** argv)
 
     // SGSoft descriptors of both clouds (no polygons: point-cloud mode).
     pcl::SGSoftFeatureEstimation<pcl::PointXYZ> estimator;
+    estimator.setModelPath (argc > 3 ? argv[3] : SGSOFT_EXAMPLE_MODELS "/zero_shot.sgsoft");
     auto source_features = pcl::make_shared<Features> (), target_features = pcl::make_shared<Features> ();
     estimator.setInputCloud (source);
     estimator.compute (*source_features);

@@ -65,6 +65,27 @@ TEST (SGSoftModel, SavedModelReloadsBitIdentically)
   EXPECT_EQ (model.describe (inputs), back->describe (inputs));
 }
 
+TEST (SGSoftModel, AveragedModelsAreTheParameterMean)
+{
+  const auto a = std::make_shared<SGSoftModel> (smallConfig (), 1), b = std::make_shared<SGSoftModel> (smallConfig (), 2);
+  const Surface s = sgsoft_test::makeBumpyShape (600);
+  const auto inputs = computeShapeInputs (s, a->config ().inputs);
+  // A model averaged with itself is itself.
+  const auto self = SGSoftModel::average ({a, a});
+  EXPECT_LT ((self->describe (inputs) - a->describe (inputs)).cwiseAbs ().maxCoeff (), 1e-6f);
+  // Two different models: the mean of the parameters, so averaging the mean with a gives (3a + b) / 4,
+  // and the average of {a, a, a, b} is that too.
+  const auto mean = SGSoftModel::average ({a, b});
+  const auto three_to_one = SGSoftModel::average ({a, a, a, b});
+  const auto nested = SGSoftModel::average ({a, mean});
+  EXPECT_LT ((three_to_one->describe (inputs) - nested->describe (inputs)).cwiseAbs ().maxCoeff (), 1e-5f);
+  EXPECT_GT ((mean->describe (inputs) - a->describe (inputs)).cwiseAbs ().maxCoeff (), 1e-3f);
+  ModelConfig other = smallConfig ();
+  other.descriptor_dim = 8;
+  EXPECT_THROW (SGSoftModel::average ({a, std::make_shared<SGSoftModel> (other, 1)}), ModelError);
+  EXPECT_THROW (SGSoftModel::average ({}), ModelError);
+}
+
 TEST (SGSoftModel, BadModelFilesGiveClearErrors)
 {
   const std::string dir = sgsoft_test::freshDirectory ("model_bad");

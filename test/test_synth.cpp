@@ -245,6 +245,25 @@ TEST (SyntheticSet, BuildsResumablyWithAnchorsForEveryVertex)
   const auto again = buildSyntheticSet (o); // resumes: nothing to redo
   EXPECT_EQ (again.size (), files.size ());
   EXPECT_EQ (std::filesystem::last_write_time (files[0].mesh_path), before);
+
+  // Carried onto another template through a map: every anchor a becomes map[a], -1 stays -1.
+  const int n = t.surface.numVertices ();
+  std::vector<int> map (static_cast<std::size_t> (n));
+  for (int a = 0; a < n; ++a)
+    map[static_cast<std::size_t> (a)] = a % 2 ? -1 : n - 1 - a;
+  ShapeInputOptions inputs;
+  inputs.centres = 24;
+  inputs.spectral.eigenpairs = 16;
+  const auto carried = loadSyntheticShapesOnto (files, inputs, o.directory + "/cache", map);
+  ASSERT_EQ (carried.size (), files.size ());
+  std::ifstream in (files[0].anchors_path);
+  std::vector<int> original;
+  for (int a; in >> a;)
+    original.push_back (a);
+  ASSERT_EQ (carried[0].anchor.size (), original.size ());
+  for (std::size_t v = 0; v < original.size (); ++v)
+    ASSERT_EQ (carried[0].anchor[v], map[static_cast<std::size_t> (original[v])]);
+  EXPECT_THROW (loadSyntheticShapesOnto (files, inputs, o.directory + "/cache", std::vector<int> (10, 0)), std::runtime_error);
 }
 
 TEST (HumanGenerator, ShippedBvhPosesApply)

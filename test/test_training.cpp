@@ -74,6 +74,11 @@ TEST (Training, SmokeRunLowersItsLossAndWritesAModel)
   const auto model = SGSoftModel::load (c.output);
   EXPECT_EQ (model->config ().descriptor_dim, 8);
   EXPECT_NE (model->metadata.find ("blob0"), std::string::npos);
+  // A model file validated on its own gives the figure the run reported.
+  EXPECT_NEAR (validateModel (c, *model), r.validation_error, 1e-6);
+  auto no_validation = c;
+  no_validation.validation_shapes.clear ();
+  EXPECT_THROW (validateModel (no_validation, *model), std::runtime_error);
 }
 
 TEST (Training, SameSeedSameRunAndResumeMatchesAnUninterruptedRun)

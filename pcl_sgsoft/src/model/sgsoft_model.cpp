@@ -73,6 +73,34 @@ SGSoftModel::save (const std::string& path) const
 }
 
 SGSoftModel::Ptr
+SGSoftModel::average (const std::vector<ConstPtr>& models)
+{
+  if (models.empty ())
+    throw ModelError ("average: no models given");
+  const std::string config = modelConfigToJson (models.front ()->config ());
+  for (const auto& m : models)
+    if (modelConfigToJson (m->config ()) != config)
+      throw ModelError ("average: the models have different configurations");
+  auto out = std::make_shared<SGSoftModel> (models.front ()->config ());
+  torch::NoGradGuard no_grad;
+  auto target = out->impl_->network->named_parameters (true);
+  auto target_buffers = out->impl_->network->named_buffers (true);
+  for (auto* dict : {&target, &target_buffers})
+    for (auto& item : *dict)
+    {
+      auto sum = torch::zeros_like (item.value (), torch::kDouble);
+      for (const auto& m : models)
+      {
+        const auto& net = m->impl_->network;
+        const auto source = dict == &target ? net->named_parameters (true) : net->named_buffers (true);
+        sum += source[item.key ()].to (torch::kDouble);
+      }
+      item.value ().copy_ ((sum / static_cast<double> (models.size ())).to (item.value ().dtype ()));
+    }
+  return out;
+}
+
+SGSoftModel::Ptr
 SGSoftModel::load (const std::string& path)
 {
   if (!std::filesystem::exists (path))

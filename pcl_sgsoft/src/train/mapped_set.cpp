@@ -85,8 +85,8 @@ std::vector<AnchoredShape>
 loadMappedSet (const MappedSetOptions& o, const ShapeInputOptions& input_options, const TrainingTemplate& tmpl)
 {
   // The set's template is built with the set: make sure the set exists before reading it
-  // (inputs are computed or read afterwards, by loadSyntheticShapesOnto()).
-  buildSyntheticSet (o.set);
+  // (inputs are read, or computed, shape by shape by loadSyntheticShapesOnto()).
+  const auto files = buildSyntheticSet (o.set);
   const HumanTemplate h = loadHumanTemplate (o.set.directory);
   const int source_vertices = static_cast<int> (h.body_vertex.size ());
   auto map = readTemplateMap (o.template_map, source_vertices, tmpl.surface.numVertices ());
@@ -107,7 +107,7 @@ loadMappedSet (const MappedSetOptions& o, const ShapeInputOptions& input_options
             << "; mirror inconsistency x100 = " << std::setprecision (2)
             << 100.0 * mirrorInconsistency (map, h.symmetry, tmpl.symmetry, *tmpl.geodesics, tmpl.sqrt_area) << std::defaultfloat
             << "\n";
-  return loadSyntheticShapesOnto (o.set, input_options, o.cache_dir, map);
+  return loadSyntheticShapesOnto (files, input_options, o.cache_dir, map);
 }
 
 } // namespace sgsoft

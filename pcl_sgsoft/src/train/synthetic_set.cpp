@@ -229,14 +229,9 @@ loadSyntheticSet (const SyntheticSetOptions& o, const ShapeInputOptions& input_o
 }
 
 std::vector<AnchoredShape>
-loadSyntheticShapesOnto (const SyntheticSetOptions& o, const ShapeInputOptions& input_options,
+loadSyntheticShapesOnto (const std::vector<SyntheticShapeFile>& files, const ShapeInputOptions& input_options,
                          const std::string& cache_dir, const std::vector<int>& template_map)
 {
-  const auto files = buildSyntheticSet (o, &input_options, cache_dir);
-  const HumanTemplate h = loadHumanTemplate (o.directory);
-  if (template_map.size () != h.body_vertex.size ())
-    throw std::runtime_error ("template map has " + std::to_string (template_map.size ()) + " entries, the synthetic set's template " +
-                              std::to_string (h.body_vertex.size ()) + " vertices");
   std::vector<AnchoredShape> out;
   for (const auto& f : files)
   {
@@ -245,7 +240,12 @@ loadSyntheticShapesOnto (const SyntheticSetOptions& o, const ShapeInputOptions& 
     AnchoredShape s = loadAnchoredShape (f, input_options, cache_dir);
     for (int& a : s.anchor)
       if (a >= 0)
+      {
+        if (a >= static_cast<int> (template_map.size ()))
+          throw std::runtime_error (f.anchors_path + ": anchor " + std::to_string (a) + " is beyond the template map's " +
+                                    std::to_string (template_map.size ()) + " entries");
         a = template_map[static_cast<std::size_t> (a)];
+      }
     out.push_back (std::move (s));
   }
   return out;

@@ -166,6 +166,16 @@ validate (SGSoftNetwork& net, const std::vector<InputTensors>& shapes, const std
   return count ? sum / count : -1;
 }
 
+/** The template and the validation shapes of a run (the training shapes are loaded with them). */
+void
+loadRunData (const TrainConfig& c, TrainingTemplate& tmpl, std::vector<AnchoredShape>& train, std::vector<AnchoredShape>& val)
+{
+  if (c.synthetic)
+    loadSyntheticSet (c.synthetic_set, c.model.inputs, c.data, tmpl, train, &val);
+  else
+    loadRegisteredSet (c.data, c.model.inputs, tmpl, train, c.validation_shapes, &val);
+}
+
 std::string
 formatDuration (double seconds)
 {
@@ -192,10 +202,7 @@ trainModel (const TrainConfig& c, bool restart)
 
   TrainingTemplate tmpl;
   std::vector<AnchoredShape> train, val;
-  if (c.synthetic)
-    loadSyntheticSet (c.synthetic_set, c.model.inputs, c.data, tmpl, train, &val);
-  else
-    loadRegisteredSet (c.data, c.model.inputs, tmpl, train, c.validation_shapes, &val);
+  loadRunData (c, tmpl, train, val);
   // Shapes from mapped_begin on are synthetic ones carried onto the registered template; steps draw
   // them with probability mapped_set.fraction, whatever the sizes of the two pools.
   const std::size_t mapped_begin = train.size ();
@@ -361,6 +368,23 @@ trainModel (const TrainConfig& c, bool restart)
   model.save (c.output);
   result.model_path = c.output;
   return result;
+}
+
+double
+validateModel (const TrainConfig& c, SGSoftModel& model)
+{
+  if (modelConfigToJson (model.config ()) != modelConfigToJson (c.model))
+    throw ModelError ("validateModel: the model's configuration is not the run's");
+  TrainingTemplate tmpl;
+  std::vector<AnchoredShape> train, val;
+  loadRunData (c, tmpl, train, val);
+  train.clear ();
+  if (val.empty ())
+    throw std::runtime_error ("validateModel: the configuration names no validation shapes");
+  std::vector<InputTensors> val_t;
+  for (const auto& s : val)
+    val_t.push_back (toTensors (s.inputs));
+  return validate (model.impl ().network, val_t, val, toTensors (tmpl.inputs), tmpl);
 }
 
 } // namespace sgsoft

@@ -10,6 +10,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace pcl {
 namespace sgsoft {
@@ -47,6 +48,12 @@ public:
   /** \brief Writes the model (configuration, metadata and parameters) to \a path. */
   void
   save (const std::string& path) const;
+
+  /** \brief The parameter-wise mean of \a models (checkpoint averaging: models from one run, or
+   * runs of one configuration, averaged into one). The configuration is the first model's.
+   * \throws ModelError when the list is empty or the configurations differ. */
+  static Ptr
+  average (const std::vector<ConstPtr>& models);
 
   const ModelConfig&
   config () const;

@@ -54,13 +54,13 @@ loadSyntheticSet (const SyntheticSetOptions& options, const ShapeInputOptions& i
                   const RegisteredSetOptions& common, TrainingTemplate& tmpl, std::vector<AnchoredShape>& shapes,
                   std::vector<AnchoredShape>* validation);
 
-/** \brief The training (not validation) shapes of a synthetic set with their anchors carried onto
- * another template: a shape vertex anchored to MakeHuman template vertex a gets
- * \a template_map[a] (-1 stays unanchored). This is how MakeHuman bodies join a model trained
- * against a registered template (see TrainConfig::mapped_set). Inputs come from \a cache_dir.
- * \throws std::runtime_error when the map does not cover the set's template. */
+/** \brief The training (not validation) shapes among \a files (from buildSyntheticSet()) with
+ * their anchors carried onto another template: a shape vertex anchored to MakeHuman template
+ * vertex a gets \a template_map[a] (-1 stays unanchored). This is how MakeHuman bodies join a
+ * model trained against a registered template (see loadMappedSet()). Inputs are read from, or
+ * computed into, \a cache_dir. */
 std::vector<AnchoredShape>
-loadSyntheticShapesOnto (const SyntheticSetOptions& options, const ShapeInputOptions& input_options,
+loadSyntheticShapesOnto (const std::vector<SyntheticShapeFile>& files, const ShapeInputOptions& input_options,
                          const std::string& cache_dir, const std::vector<int>& template_map);
 
 } // namespace sgsoft

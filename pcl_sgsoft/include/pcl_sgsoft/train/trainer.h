@@ -27,5 +27,12 @@ struct TrainResult
 TrainResult
 trainModel (const TrainConfig& config, bool restart = false);
 
+class SGSoftModel;
+/** \brief The validation error (mean geodesic error x1 onto the template) of \a model on the
+ * held-back training material of \a config, as trainModel() reports it; for comparing model
+ * files (checkpoint averages, say) without touching test shapes. */
+double
+validateModel (const TrainConfig& config, SGSoftModel& model);
+
 } // namespace sgsoft
 } // namespace pcl
