@@ -103,6 +103,16 @@ main (int argc, char** argv)
     DescriptorMatrix spectral_orientation_s (os.rows (), spectral + os.cols ()), spectral_orientation_t (ot.rows (), spectral + ot.cols ());
     spectral_orientation_s << si.features.leftCols (spectral), os;
     spectral_orientation_t << ti.features.leftCols (spectral), ot;
+    // Patches are a fixed number of nearest vertices, so their size follows the local density:
+    // the mean and spread of the distance to each patch's farthest member show how much.
+    auto patchRadius = [] (const ShapeInputs& in) {
+      const Eigen::VectorXf r = in.group_distances.rowwise ().maxCoeff ();
+      const float mean = r.mean ();
+      return std::make_pair (mean, std::sqrt ((r.array () - mean).square ().mean ()));
+    };
+    const auto rs = patchRadius (si), rt = patchRadius (ti);
+    std::cout << "patch radius (farthest member, units of sqrt(area)), mean / sd: source " << rs.first << " / "
+              << rs.second << ", target " << rt.first << " / " << rt.second << "\n";
     const auto fs = standardised (si.features), ft = standardised (ti.features);
     const int local = static_cast<int> (fs.cols ()) - spectral;
     std::cout << "euclidean map error x100 (proxy for the geodesic one):\n"
