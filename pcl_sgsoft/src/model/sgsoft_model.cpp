@@ -83,20 +83,23 @@ SGSoftModel::average (const std::vector<ConstPtr>& models)
       throw ModelError ("average: the models have different configurations");
   auto out = std::make_shared<SGSoftModel> (models.front ()->config ());
   torch::NoGradGuard no_grad;
-  auto target = out->impl_->network->named_parameters (true);
-  auto target_buffers = out->impl_->network->named_buffers (true);
-  for (auto* dict : {&target, &target_buffers})
-    for (auto& item : *dict)
-    {
-      auto sum = torch::zeros_like (item.value (), torch::kDouble);
-      for (const auto& m : models)
-      {
-        const auto& net = m->impl_->network;
-        const auto source = dict == &target ? net->named_parameters (true) : net->named_buffers (true);
-        sum += source[item.key ()].to (torch::kDouble);
-      }
-      item.value ().copy_ ((sum / static_cast<double> (models.size ())).to (item.value ().dtype ()));
-    }
+  // Parameters and buffers (the input standardisation) alike, looked up by name in each model.
+  auto tensorsOf = [] (const SGSoftModel& m) {
+    auto all = m.impl_->network->named_parameters (true);
+    for (const auto& b : m.impl_->network->named_buffers (true))
+      all.insert (b.key (), b.value ());
+    return all;
+  };
+  std::vector<torch::OrderedDict<std::string, torch::Tensor>> sources;
+  for (const auto& m : models)
+    sources.push_back (tensorsOf (*m));
+  for (auto& item : tensorsOf (*out))
+  {
+    auto sum = torch::zeros_like (item.value (), torch::kDouble);
+    for (const auto& source : sources)
+      sum += source[item.key ()].to (torch::kDouble);
+    item.value ().copy_ ((sum / static_cast<double> (models.size ())).to (item.value ().dtype ()));
+  }
   return out;
 }
 
