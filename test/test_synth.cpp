@@ -195,6 +195,66 @@ TEST (Augmentation, AnisotropicRemeshingStretchesTrianglesAndKeepsSurfaceAndAnch
   EXPECT_THROW (remeshAnisotropic (start, 0.02, 2.0, 1.0, rng), std::invalid_argument);
 }
 
+/** Signed enclosed volume (positive for outward faces). */
+double
+signedVolume (const Surface& s)
+{
+  double v = 0;
+  for (int f = 0; f < s.numFaces (); ++f)
+    v += s.vertices.row (s.faces (f, 0)).dot (s.vertices.row (s.faces (f, 1)).cross (s.vertices.row (s.faces (f, 2)))) / 6.0;
+  return v;
+}
+
+/** Mean vertex area of the last tenth of vertices along \a direction over that of the first tenth. */
+double
+decileAreaRatio (const Surface& s, const Eigen::RowVector3d& direction)
+{
+  const Eigen::VectorXd area = vertexAreas (s).cast<double> ();
+  std::vector<std::pair<double, double>> by_position;
+  for (int v = 0; v < s.numVertices (); ++v)
+    by_position.emplace_back (s.vertices.row (v).dot (direction), area (v));
+  std::sort (by_position.begin (), by_position.end ());
+  const std::size_t tenth = by_position.size () / 10;
+  double low = 0, high = 0;
+  for (std::size_t i = 0; i < tenth; ++i)
+  {
+    low += by_position[i].second;
+    high += by_position[by_position.size () - 1 - i].second;
+  }
+  return high / low;
+}
+
+TEST (Augmentation, GradedRemeshingVariesDensityAlongOneDirectionWithEquilateralTriangles)
+{
+  const Surface shape = sgsoft_test::makeBumpyShape (3000);
+  const AnchoredSurface start = anchorToItself (shape);
+  const AnchoredSurface iso = remeshIsotropic (start, 0.02);
+  std::mt19937_64 rng (7);
+  const AnchoredSurface graded = remeshGraded (start, 0.02, 8.0, rng);
+  ASSERT_EQ (static_cast<int> (graded.anchors.size ()), graded.surface.numVertices ());
+  EXPECT_LT (meanEdgeRatio (graded.surface), 1.15 * meanEdgeRatio (iso.surface)) << "triangles keep their shape";
+  // Some direction has the graded surface several times denser at one end than at the other;
+  // for the isotropic remeshing none has.
+  std::mt19937_64 directions (11);
+  std::normal_distribution<double> g (0.0, 1.0);
+  double graded_extreme = 1, iso_extreme = 1;
+  for (int i = 0; i < 300; ++i)
+  {
+    const Eigen::RowVector3d d = Eigen::RowVector3d (g (directions), g (directions), g (directions)).normalized ();
+    graded_extreme = std::min (graded_extreme, decileAreaRatio (graded.surface, d));
+    iso_extreme = std::min (iso_extreme, decileAreaRatio (iso.surface, d));
+  }
+  EXPECT_LT (graded_extreme, 1.0 / 2.5);
+  EXPECT_GT (iso_extreme, 1.0 / 1.5);
+  EXPECT_NEAR (totalArea (graded.surface), totalArea (shape), 0.03 * totalArea (shape));
+  EXPECT_GT (signedVolume (graded.surface) * signedVolume (shape), 0.0) << "faces keep their orientation";
+  const auto disp = anchorDisplacements (start, graded);
+  EXPECT_LT (std::accumulate (disp.begin (), disp.end (), 0.0) / disp.size (), 0.03);
+  EXPECT_NO_THROW (makeGeodesicSolver (graded.surface));
+  EXPECT_THROW (remeshGraded (start, 0.02, 1.0, rng), std::invalid_argument);
+  EXPECT_THROW (remeshGraded (start, 0.0, 4.0, rng), std::invalid_argument);
+}
+
 TEST (Augmentation, CutsKeepOnePieceAndAnchorsAndRigidMotionsKeepAnchors)
 {
   const Surface shape = sgsoft_test::makeBumpyShape (3000);

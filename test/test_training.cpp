@@ -192,3 +192,60 @@ TEST (MappedSet, ConfigNeedsEveryFieldAndARegisteredRun)
     EXPECT_NE (std::string (e.what ()).find ("registered-set runs"), std::string::npos) << e.what ();
   }
 }
+
+TEST (Training, ContinuationStartsFromItsModelAndKeepsSnapshots)
+{
+  const auto first = smokeConfig (workDirectory () + "/e");
+  trainModel (first, true);
+  const auto start = SGSoftModel::load (first.output);
+  const auto inputs = computeShapeInputs (sgsoft_test::makeBumpyShape (500), start->config ().inputs);
+
+  // No steps: the continuation's model is its starting model, standardisation included.
+  auto still = smokeConfig (workDirectory () + "/f");
+  still.init_model = first.output;
+  still.steps = 0;
+  trainModel (still, true);
+  EXPECT_EQ ((SGSoftModel::load (still.output)->describe (inputs) - start->describe (inputs)).cwiseAbs ().maxCoeff (), 0.0f);
+
+  auto more = smokeConfig (workDirectory () + "/g");
+  more.init_model = first.output;
+  more.constant_lr = true;
+  more.steps = 20;
+  more.snapshot_every = 10;
+  trainModel (more, true);
+  const std::string snapshots = more.checkpoint_dir + "/snapshots/";
+  EXPECT_TRUE (std::filesystem::exists (snapshots + "step_000010.sgsoft"));
+  const auto last = SGSoftModel::load (snapshots + "step_000020.sgsoft");
+  EXPECT_EQ ((last->describe (inputs) - SGSoftModel::load (more.output)->describe (inputs)).cwiseAbs ().maxCoeff (), 0.0f);
+  EXPECT_GT ((last->describe (inputs) - start->describe (inputs)).cwiseAbs ().maxCoeff (), 1e-4f);
+
+  auto other = smokeConfig (workDirectory () + "/h");
+  other.init_model = first.output;
+  other.model.descriptor_dim = 16;
+  EXPECT_THROW (trainModel (other, true), ModelError);
+}
+
+TEST (Training, ScheduleAndSnapshotFieldsAreChecked)
+{
+  const std::string dir = sgsoft_test::freshDirectory ("schedule_config");
+  const std::string base = R"({"output": "m.sgsoft", "checkpoint_dir": "c", "data": {"dataset": "d", "template": "t", "train": ["a"]}, )";
+  sgsoft_test::writeText (dir + "/ok.json", base + R"("lr_schedule": "constant", "snapshot_every": 500, "init_model": "start.sgsoft"})");
+  const TrainConfig c = loadTrainConfig (dir + "/ok.json");
+  EXPECT_TRUE (c.constant_lr);
+  EXPECT_EQ (c.snapshot_every, 500);
+  EXPECT_EQ (c.init_model, "start.sgsoft");
+  sgsoft_test::writeText (dir + "/bad_schedule.json", base + R"("lr_schedule": "linear"})");
+  try
+  {
+    loadTrainConfig (dir + "/bad_schedule.json");
+    FAIL () << "an unknown schedule must be refused";
+  }
+  catch (const std::exception& e)
+  {
+    EXPECT_NE (std::string (e.what ()).find ("lr_schedule"), std::string::npos) << e.what ();
+  }
+  sgsoft_test::writeText (dir + "/bad_snapshots.json", base + R"("snapshot_every": -1})");
+  EXPECT_THROW (loadTrainConfig (dir + "/bad_snapshots.json"), std::runtime_error);
+  sgsoft_test::writeText (dir + "/self.json", base + R"("init_model": "m.sgsoft"})");
+  EXPECT_THROW (loadTrainConfig (dir + "/self.json"), std::runtime_error);
+}

@@ -72,6 +72,20 @@ SGSoftModel::save (const std::string& path) const
   std::filesystem::rename (tmp, path);
 }
 
+namespace {
+
+/** Parameters and buffers (the input standardisation) alike, by name. */
+torch::OrderedDict<std::string, torch::Tensor>
+tensorsOf (const SGSoftNetwork& network)
+{
+  auto all = network->named_parameters (true);
+  for (const auto& b : network->named_buffers (true))
+    all.insert (b.key (), b.value ());
+  return all;
+}
+
+} // namespace
+
 SGSoftModel::Ptr
 SGSoftModel::average (const std::vector<ConstPtr>& models)
 {
@@ -83,17 +97,10 @@ SGSoftModel::average (const std::vector<ConstPtr>& models)
       throw ModelError ("average: the models have different configurations");
   auto out = std::make_shared<SGSoftModel> (models.front ()->config ());
   torch::NoGradGuard no_grad;
-  // Parameters and buffers (the input standardisation) alike, looked up by name in each model.
-  auto tensorsOf = [] (const SGSoftModel& m) {
-    auto all = m.impl_->network->named_parameters (true);
-    for (const auto& b : m.impl_->network->named_buffers (true))
-      all.insert (b.key (), b.value ());
-    return all;
-  };
   std::vector<torch::OrderedDict<std::string, torch::Tensor>> sources;
   for (const auto& m : models)
-    sources.push_back (tensorsOf (*m));
-  for (auto& item : tensorsOf (*out))
+    sources.push_back (tensorsOf (m->impl_->network));
+  for (auto& item : tensorsOf (out->impl_->network))
   {
     auto sum = torch::zeros_like (item.value (), torch::kDouble);
     for (const auto& source : sources)
@@ -101,6 +108,17 @@ SGSoftModel::average (const std::vector<ConstPtr>& models)
     item.value ().copy_ ((sum / static_cast<double> (models.size ())).to (item.value ().dtype ()));
   }
   return out;
+}
+
+void
+SGSoftModel::copyParametersFrom (const SGSoftModel& other)
+{
+  if (modelConfigToJson (other.config ()) != modelConfigToJson (config ()))
+    throw ModelError ("copyParametersFrom: the models have different configurations");
+  torch::NoGradGuard no_grad;
+  const auto source = tensorsOf (other.impl_->network);
+  for (auto& item : tensorsOf (impl_->network))
+    item.value ().copy_ (source[item.key ()]);
 }
 
 SGSoftModel::Ptr

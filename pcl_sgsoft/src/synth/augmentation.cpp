@@ -260,6 +260,42 @@ remeshAnisotropic (const AnchoredSurface& in, double edge_length, double stretch
 }
 
 AnchoredSurface
+remeshGraded (const AnchoredSurface& in, double edge_length, double area_ratio, std::mt19937_64& rng)
+{
+  if (!(area_ratio > 1.0) || !(edge_length > 0.0))
+    throw std::invalid_argument ("remeshGraded: area_ratio must be > 1 and edge_length > 0");
+  const Eigen::RowVector3d direction = randomDirection (rng);
+  const Eigen::RowVector3d mean = in.surface.vertices.colwise ().mean ();
+  const Eigen::VectorXd along = (in.surface.vertices.rowwise () - mean) * direction.transpose ();
+  const double width = along.maxCoeff () - along.minCoeff ();
+  if (!(width > 0))
+    throw SurfaceError (in.surface.origin + ": remeshGraded needs a surface with extent");
+  // Lengths scale by |x - c|^2 on the way back, vertex areas by |x - c|^4: a centre at distance
+  // gap beyond the nearest end gives ((gap + width) / gap)^4 = area_ratio between the two ends.
+  const double gap = width / (std::pow (area_ratio, 0.25) - 1.0);
+  const Eigen::RowVector3d centre = mean + (along.maxCoeff () + gap) * direction;
+  const double radius_sq = (centre - mean).squaredNorm (); // keeps the middle of the surface at its size
+  auto invert = [&] (const Points& p) {
+    Points out (p.rows (), 3);
+    for (Eigen::Index i = 0; i < p.rows (); ++i)
+    {
+      const Eigen::RowVector3d d = p.row (i) - centre;
+      out.row (i) = centre + radius_sq / d.squaredNorm () * d;
+    }
+    return out;
+  };
+  AnchoredSurface inverted = in;
+  inverted.surface.vertices = invert (in.surface.vertices);
+  CgalMesh mesh = toCgalMesh (inverted.surface);
+  PMP::isotropic_remeshing (faces (mesh), edge_length * scaleOf (inverted.surface), mesh,
+                            CGAL::parameters::number_of_iterations (3));
+  AnchoredSurface out = tracedResult (mesh, inverted, "graded remeshing");
+  // Inversion is its own inverse; it reverses orientation both ways, so the faces keep theirs.
+  out.surface.vertices = invert (out.surface.vertices);
+  return out;
+}
+
+AnchoredSurface
 decimate (const AnchoredSurface& in, int target_vertices)
 {
   namespace SMS = CGAL::Surface_mesh_simplification;

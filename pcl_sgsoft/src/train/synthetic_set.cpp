@@ -23,7 +23,7 @@ namespace pcl {
 namespace sgsoft {
 namespace {
 
-constexpr int kVariantKinds = 12;
+constexpr int kVariantKinds = 14;
 
 /** Isotropic Gaussian noise of \a sigma (absolute units) on every point, as a scanner adds. */
 AnchoredSurface
@@ -58,13 +58,23 @@ makeVariant (const AnchoredSurface& body, int k, std::mt19937_64& rng)
   case 7: return remeshed (0.02, 0.025);
   case 8: return decimate (remeshed (0.011, 0.013), static_cast<int> (3500 + 2500 * u (rng)));
   case 9: return rotateAndScale (remeshed (0.015, 0.02), 0.1, rng);
-  // Stretched triangles and uneven density, as in FAUST_a (added after the first ten kinds,
-  // so sets built with variants <= 10 keep their files).
-  default:
+  // Stretched triangles and uneven density (added after the first ten kinds, so sets built with
+  // variants <= 10 keep their files).
+  case 10:
+  case 11:
   {
     // Named draws: the order of evaluation of function arguments is unspecified.
     const double edge = 0.015 + 0.007 * u (rng), stretch = 1.8 + 1.7 * u (rng), variation = 0.3 + 0.4 * u (rng);
     return remeshAnisotropic (body, edge, stretch, variation, rng);
+  }
+  // Density growing across the body with near-equilateral triangles, as in FAUST_a (added after
+  // the first twelve kinds). Area ratio between the two ends 3-40, log-uniform. Between the first
+  // and last tenths of the vertices along the best direction that gave 2.0-10.6 on the first five
+  // bodies; the FAUST_a meshes measure 3.7-5.3 the same way.
+  default:
+  {
+    const double edge = 0.013 + 0.007 * u (rng), ratio = std::exp (std::log (3.0) + (std::log (40.0) - std::log (3.0)) * u (rng));
+    return remeshGraded (body, edge, ratio, rng);
   }
   }
 }
@@ -114,7 +124,8 @@ variantKind (int k)
       "isotropic remeshing", "decimation", "noisy point cloud", "remeshing + plane cut + jitter", "decimation + jitter",
       "noisy partial point cloud (plane cut)", "remeshing + geodesic-ball cut", "coarse remeshing",
       "fine remeshing + decimation", "remeshing + rotation and anisotropic scaling",
-      "anisotropic remeshing (stretched triangles, uneven density)", "anisotropic remeshing (stretched triangles, uneven density)"};
+      "anisotropic remeshing (stretched triangles, uneven density)", "anisotropic remeshing (stretched triangles, uneven density)",
+      "graded remeshing (density growing across the body)", "graded remeshing (density growing across the body)"};
   return kinds[k % kVariantKinds];
 }
 

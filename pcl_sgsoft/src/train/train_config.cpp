@@ -77,6 +77,13 @@ loadTrainConfig (const std::string& path)
     get (j, "symmetry_loss", c.symmetry_loss);
     get (j, "validate_every", c.validate_every);
     get (j, "checkpoint_every", c.checkpoint_every);
+    get (j, "snapshot_every", c.snapshot_every);
+    get (j, "init_model", c.init_model);
+    std::string schedule = "cosine";
+    get (j, "lr_schedule", schedule);
+    if (schedule != "cosine" && schedule != "constant")
+      throw std::runtime_error ("lr_schedule must be cosine or constant");
+    c.constant_lr = schedule == "constant";
     get (j, "log_every", c.log_every);
     if (j.contains ("weights"))
     {
@@ -184,6 +191,10 @@ loadTrainConfig (const std::string& path)
     throw std::runtime_error (path + ": data.dataset, data.template and data.train are required");
   if (c.output.empty () || c.checkpoint_dir.empty ())
     throw std::runtime_error (path + ": output and checkpoint_dir are required");
+  if (c.snapshot_every < 0)
+    throw std::runtime_error (path + ": snapshot_every must be 0 (off) or a number of steps");
+  if (!c.init_model.empty () && c.init_model == c.output)
+    throw std::runtime_error (path + ": init_model and output name the same file (it would be overwritten)");
   for (const auto& v : c.validation_shapes)
     for (const auto& t : c.data.shapes)
       if (v == t)

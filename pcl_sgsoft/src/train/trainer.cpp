@@ -44,6 +44,8 @@ learningRate (const TrainConfig& c, int step)
 {
   if (step < c.warmup_steps)
     return c.lr * (step + 1) / c.warmup_steps;
+  if (c.constant_lr)
+    return c.lr;
   const double p = std::min (1.0, static_cast<double> (step - c.warmup_steps) / std::max (1, c.steps - c.warmup_steps));
   return c.lr * (c.final_lr_fraction + (1.0 - c.final_lr_fraction) * 0.5 * (1.0 + std::cos (M_PI * p)));
 }
@@ -233,6 +235,16 @@ trainModel (const TrainConfig& c, bool restart)
 
   SGSoftModel model (c.model, c.seed);
   auto& net = model.impl ().network;
+  if (!c.init_model.empty ())
+  {
+    // A continuation: the network keeps the standardisation it was trained with.
+    const auto init = SGSoftModel::load (c.init_model);
+    if (modelConfigToJson (init->config ()) != modelConfigToJson (c.model))
+      throw ModelError (c.init_model + ": init_model's model configuration is not this run's");
+    model.copyParametersFrom (*init);
+    std::cerr << "starting from " << c.init_model << "\n";
+  }
+  else
   {
     // Input standardisation from the training shapes, accumulated shape by shape in double
     // (concatenating every vertex of a 2500-shape set first would take 4 GB).
@@ -345,6 +357,14 @@ trainModel (const TrainConfig& c, bool restart)
     }
     if (step % c.checkpoint_every == 0 || step == last_step)
       save_checkpoint ();
+    if (c.snapshot_every > 0 && step % c.snapshot_every == 0)
+    {
+      const fs::path dir = fs::path (c.checkpoint_dir) / "snapshots";
+      fs::create_directories (dir);
+      char name[32];
+      std::snprintf (name, sizeof name, "step_%06d.sgsoft", step);
+      model.save ((dir / name).string ());
+    }
     if (!val.empty () && (step % c.validate_every == 0 || step == last_step))
     {
       result.validation_error = validate (net, val_t, val, tmpl_t, tmpl);

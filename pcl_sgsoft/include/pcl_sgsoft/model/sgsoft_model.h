@@ -55,6 +55,11 @@ public:
   static Ptr
   average (const std::vector<ConstPtr>& models);
 
+  /** \brief Overwrites this model's parameters and input standardisation with \a other's
+   * (to continue training from a model file). \throws ModelError when the configurations differ. */
+  void
+  copyParametersFrom (const SGSoftModel& other);
+
   const ModelConfig&
   config () const;
 

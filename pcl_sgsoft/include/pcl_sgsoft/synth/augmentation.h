@@ -45,6 +45,19 @@ remeshIsotropic (const AnchoredSurface& in, double edge_length, int iterations =
 AnchoredSurface
 remeshAnisotropic (const AnchoredSurface& in, double edge_length, double stretch, double density_variation,
                    std::mt19937_64& rng);
+/** \brief Remeshing whose density grows steadily along a random direction, with triangles that
+ * stay about equilateral (the kind of triangulation the FAUST_a meshes have: one side of the body
+ * several times denser than the other).
+ *
+ * The surface is inverted in a sphere whose centre lies outside it along a random direction,
+ * remeshed isotropically there to \a edge_length (units of sqrt(area) of the inverted surface),
+ * and inverted back. Inversion is conformal, so triangles keep their shape, and it scales lengths
+ * by 1 / |x - c|^2, so the triangles come out smaller the nearer they are to the centre. The
+ * centre is placed so that vertex areas at the near and far ends of the surface differ by about
+ * \a area_ratio (> 1). Anchors are traced in the inverted space. */
+AnchoredSurface
+remeshGraded (const AnchoredSurface& in, double edge_length, double area_ratio, std::mt19937_64& rng);
+
 /** \brief CGAL edge-collapse decimation down to about \a target_vertices vertices. */
 AnchoredSurface
 decimate (const AnchoredSurface& in, int target_vertices);

@@ -52,6 +52,9 @@ struct TrainConfig
   int steps = 20000;
   int stop_after = -1;         ///< stop this invocation after so many steps (time-boxing); resume later
   double lr = 2e-3, weight_decay = 1e-4, final_lr_fraction = 0.05;
+  bool constant_lr = false;    ///< lr_schedule "constant": lr after the warm-up (weight averaging); else cosine decay
+  std::string init_model;      ///< start from this model file's parameters and standardisation instead of at random
+  int snapshot_every = 0;      ///< also keep the model every so many steps (checkpoint_dir/snapshots), for averaging
   int warmup_steps = 500;      ///< linear learning-rate warm-up
   int part_only_steps = 1000;  ///< curriculum phase 1: part loss only
   int blend_steps = 4000;      ///< curriculum phase 2: cosine blend-in of the correspondence and symmetry losses
