@@ -2,8 +2,8 @@
 // trains an SGSoft model (see configs/). --data replaces data.dataset; --out puts the
 // model (OUT/model.sgsoft) and checkpoints (OUT/checkpoints) under one folder.
 // A killed run resumes from its checkpoint directory when started again with the same command.
-// sgsoft_train CONFIG.json --validate MODEL.sgsoft: the validation error of a model file on the
-// run's held-back training material.
+// sgsoft_train CONFIG.json --validate MODEL.sgsoft [--per-shape OUT.tsv]: the validation error of a
+// model file on the run's held-back training material (and each validation shape's, as name<TAB>error x100).
 // sgsoft_train --average OUT.sgsoft A.sgsoft B.sgsoft ...: writes the parameter-wise mean of
 // models of one configuration (checkpoint averaging).
 #include <pcl_sgsoft/model/sgsoft_model.h>
@@ -11,6 +11,7 @@
 
 #include <pcl/console/print.h>
 
+#include <fstream>
 #include <iostream>
 
 int
@@ -20,7 +21,7 @@ main (int argc, char** argv)
   if (argc < 2 || std::string (argv[1]) == "--help" || std::string (argv[1]) == "-h")
   {
     std::cerr << "usage: sgsoft_train CONFIG.json [--restart] [--steps N] [--stop-after N] [--cache DIR] [--data DIR] [--out DIR]\n"
-                 "       sgsoft_train CONFIG.json --validate MODEL.sgsoft\n"
+                 "       sgsoft_train CONFIG.json --validate MODEL.sgsoft [--per-shape OUT.tsv]\n"
                  "       sgsoft_train --average OUT.sgsoft A.sgsoft B.sgsoft ...\n";
     return argc < 2 ? 2 : 0;
   }
@@ -44,12 +45,27 @@ main (int argc, char** argv)
       return 0;
     }
     auto config = pcl::sgsoft::loadTrainConfig (argv[1]);
-    if (argc == 4 && std::string (argv[2]) == "--validate")
+    if (argc >= 4 && std::string (argv[2]) == "--validate")
     {
+      std::string per_shape_path;
+      if (argc == 6 && std::string (argv[4]) == "--per-shape")
+        per_shape_path = argv[5];
+      else if (argc != 4)
+        throw std::invalid_argument ("--validate takes MODEL.sgsoft and optionally --per-shape OUT.tsv");
       if (config.data.cache_dir.empty ())
         config.data.cache_dir = SGSOFT_DEFAULT_CACHE_DIR;
       const auto model = pcl::sgsoft::SGSoftModel::load (argv[3]);
-      std::cout << "validation error x100 " << 100.0 * pcl::sgsoft::validateModel (config, *model) << " (" << argv[3] << ")\n";
+      std::vector<std::pair<std::string, double>> per_shape;
+      const double error = pcl::sgsoft::validateModel (config, *model, &per_shape);
+      if (!per_shape_path.empty ())
+      {
+        std::ofstream out (per_shape_path);
+        for (const auto& [name, e] : per_shape)
+          out << name << '\t' << 100.0 * e << '\n';
+        if (!out)
+          throw std::runtime_error (per_shape_path + ": cannot write");
+      }
+      std::cout << "validation error x100 " << 100.0 * error << " (" << argv[3] << ")\n";
       return 0;
     }
     bool restart = false;

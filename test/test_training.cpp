@@ -76,6 +76,11 @@ TEST (Training, SmokeRunLowersItsLossAndWritesAModel)
   EXPECT_NE (model->metadata.find ("blob0"), std::string::npos);
   // A model file validated on its own gives the figure the run reported.
   EXPECT_NEAR (validateModel (c, *model), r.validation_error, 1e-6);
+  std::vector<std::pair<std::string, double>> per_shape;
+  validateModel (c, *model, &per_shape);
+  ASSERT_EQ (per_shape.size (), 1u);
+  EXPECT_EQ (per_shape[0].first, "blob3");
+  EXPECT_NEAR (per_shape[0].second, r.validation_error, 1e-6) << "one shape: its error is the run's";
   auto no_validation = c;
   no_validation.validation_shapes.clear ();
   EXPECT_THROW (validateModel (no_validation, *model), std::runtime_error);

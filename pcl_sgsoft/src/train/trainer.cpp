@@ -140,7 +140,8 @@ losses (const TrainConfig& c, const NetworkOutput& shape, const NetworkOutput& t
 /** Mean geodesic error (x1) of each validation shape mapped onto the template, over anchored vertices. */
 double
 validate (SGSoftNetwork& net, const std::vector<InputTensors>& shapes, const std::vector<AnchoredShape>& info,
-          const InputTensors& tmpl_in, const TrainingTemplate& tmpl)
+          const InputTensors& tmpl_in, const TrainingTemplate& tmpl,
+          std::vector<std::pair<std::string, double>>* per_shape = nullptr)
 {
   if (shapes.empty ())
     return -1;
@@ -157,12 +158,18 @@ validate (SGSoftNetwork& net, const std::vector<InputTensors>& shapes, const std
     DescriptorMatrix sd (d.size (0), d.size (1));
     std::memcpy (sd.data (), d.data_ptr<float> (), sizeof (float) * static_cast<std::size_t> (d.numel ()));
     const auto nn = exactNearestNeighbours (sd, td, DescriptorMetric::Cosine);
+    double shape_sum = 0;
+    long shape_count = 0;
     for (std::size_t v = 0; v < info[s].anchor.size (); ++v)
       if (info[s].anchor[v] >= 0)
       {
-        sum += (*tmpl.geodesics) (info[s].anchor[v], nn.index[v]) / tmpl.sqrt_area;
-        ++count;
+        shape_sum += (*tmpl.geodesics) (info[s].anchor[v], nn.index[v]) / tmpl.sqrt_area;
+        ++shape_count;
       }
+    sum += shape_sum;
+    count += shape_count;
+    if (per_shape)
+      per_shape->emplace_back (info[s].name, shape_count ? shape_sum / shape_count : -1.0);
   }
   net->train ();
   return count ? sum / count : -1;
@@ -391,7 +398,7 @@ trainModel (const TrainConfig& c, bool restart)
 }
 
 double
-validateModel (const TrainConfig& c, SGSoftModel& model)
+validateModel (const TrainConfig& c, SGSoftModel& model, std::vector<std::pair<std::string, double>>* per_shape)
 {
   if (modelConfigToJson (model.config ()) != modelConfigToJson (c.model))
     throw ModelError ("validateModel: the model's configuration is not the run's");
@@ -404,7 +411,7 @@ validateModel (const TrainConfig& c, SGSoftModel& model)
   std::vector<InputTensors> val_t;
   for (const auto& s : val)
     val_t.push_back (toTensors (s.inputs));
-  return validate (model.impl ().network, val_t, val, toTensors (tmpl.inputs), tmpl);
+  return validate (model.impl ().network, val_t, val, toTensors (tmpl.inputs), tmpl, per_shape);
 }
 
 } // namespace sgsoft

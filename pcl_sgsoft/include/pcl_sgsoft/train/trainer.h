@@ -7,6 +7,8 @@
 #include <pcl_sgsoft/train/train_config.h>
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace pcl {
 namespace sgsoft {
@@ -30,9 +32,11 @@ trainModel (const TrainConfig& config, bool restart = false);
 class SGSoftModel;
 /** \brief The validation error (mean geodesic error x1 onto the template) of \a model on the
  * held-back training material of \a config, as trainModel() reports it; for comparing model
- * files (checkpoint averages, say) without touching test shapes. */
+ * files (checkpoint averages, say) without touching test shapes. With \a per_shape, also each
+ * validation shape's name and mean error, to see which kinds of shape a model gets wrong. */
 double
-validateModel (const TrainConfig& config, SGSoftModel& model);
+validateModel (const TrainConfig& config, SGSoftModel& model,
+               std::vector<std::pair<std::string, double>>* per_shape = nullptr);
 
 } // namespace sgsoft
 } // namespace pcl
