@@ -21,3 +21,8 @@ target_compile_definitions(field_stats PRIVATE SGSOFT_DEFAULT_MAKEHUMAN_DIR="${S
 # Agreement of the network inputs at ground-truth correspondences (discretisation robustness).
 add_executable(input_agreement input_agreement.cpp)
 target_link_libraries(input_agreement PRIVATE pcl_sgsoft)
+
+# How meshes are triangulated (density gradient, triangle shape, valences), and benchmark shapes
+# re-triangulated with their ground truth carried (discretisation robustness).
+add_executable(triangulation_probe triangulation_probe.cpp)
+target_link_libraries(triangulation_probe PRIVATE pcl_sgsoft)

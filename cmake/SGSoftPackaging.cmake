@@ -13,7 +13,7 @@ install(TARGETS pcl_sgsoft_vis EXPORT pcl_sgsoftTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY pcl_sgsoft/include/pcl_sgsoft DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 # The shipped models, found by defaultModelPath() relative to the installed library.
-install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/pcl_sgsoft/models FILES_MATCHING PATTERN "*.sgsoft")
+install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/pcl_sgsoft/models FILES_MATCHING PATTERN "*.sgsoft" PATTERN "stages" EXCLUDE)
 install(EXPORT pcl_sgsoftTargets NAMESPACE pcl_sgsoft::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pcl_sgsoft)
 

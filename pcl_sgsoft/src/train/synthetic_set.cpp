@@ -70,7 +70,7 @@ makeVariant (const AnchoredSurface& body, int k, std::mt19937_64& rng)
   // Density growing across the body with near-equilateral triangles, as in FAUST_a (added after
   // the first twelve kinds). Area ratio between the two ends 3-40, log-uniform. Between the first
   // and last tenths of the vertices along the best direction that gave 2.0-10.6 on the first five
-  // bodies; the FAUST_a meshes measure 3.7-5.3 the same way.
+  // bodies; the FAUST_a meshes measure 3.1-5.5 the same way (bench/triangulation_probe).
   default:
   {
     const double edge = 0.013 + 0.007 * u (rng), ratio = std::exp (std::log (3.0) + (std::log (40.0) - std::log (3.0)) * u (rng));
