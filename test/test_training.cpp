@@ -223,6 +223,7 @@ TEST (Training, ContinuationStartsFromItsModelAndKeepsSnapshots)
   const auto last = SGSoftModel::load (snapshots + "step_000020.sgsoft");
   EXPECT_EQ ((last->describe (inputs) - SGSoftModel::load (more.output)->describe (inputs)).cwiseAbs ().maxCoeff (), 0.0f);
   EXPECT_GT ((last->describe (inputs) - start->describe (inputs)).cwiseAbs ().maxCoeff (), 1e-4f);
+  EXPECT_NE (SGSoftModel::load (more.output)->metadata.find (first.output), std::string::npos) << "names its start";
 
   auto other = smokeConfig (workDirectory () + "/h");
   other.init_model = first.output;

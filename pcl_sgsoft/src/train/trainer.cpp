@@ -391,6 +391,8 @@ trainModel (const TrainConfig& c, bool restart)
                       {"seed", c.seed},
                       {"validation_error_x100", result.validation_error >= 0 ? 100.0 * result.validation_error : -1.0},
                       {"seconds_this_run", result.seconds}};
+  if (!c.init_model.empty ())
+    meta["init_model"] = c.init_model; // steps counts this run only: the model continues that one
   model.metadata = meta.dump ();
   model.save (c.output);
   result.model_path = c.output;
