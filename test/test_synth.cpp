@@ -326,6 +326,36 @@ TEST (SyntheticSet, BuildsResumablyWithAnchorsForEveryVertex)
   EXPECT_THROW (loadSyntheticShapesOnto (files, inputs, o.directory + "/cache", std::vector<int> (10, 0)), std::runtime_error);
 }
 
+TEST (SyntheticSet, ValidationShapesLoadWithoutTheTrainingShapes)
+{
+  SyntheticSetOptions o;
+  o.makehuman_dir = SGSOFT_TEST_MAKEHUMAN_DIR;
+  o.directory = sgsoft_test::freshDirectory ("synthetic_validation");
+  o.bodies = 1;
+  o.validation_bodies = 1;
+  o.variants = 2; // remeshing, decimation
+  o.template_vertices = 1200;
+  RegisteredSetOptions common;
+  common.cache_dir = o.directory + "/cache";
+  ShapeInputOptions inputs;
+  inputs.centres = 24;
+  inputs.spectral.eigenpairs = 16;
+  TrainingTemplate t;
+  std::vector<AnchoredShape> train, validation;
+  loadSyntheticSet (o, inputs, common, t, train, &validation);
+  ASSERT_EQ (train.size (), 2u);
+  ASSERT_EQ (validation.size (), 2u);
+  std::vector<AnchoredShape> none, validation_only;
+  loadSyntheticSet (o, inputs, common, t, none, &validation_only, false);
+  EXPECT_TRUE (none.empty ());
+  ASSERT_EQ (validation_only.size (), validation.size ());
+  for (std::size_t i = 0; i < validation.size (); ++i)
+  {
+    EXPECT_EQ (validation_only[i].name, validation[i].name);
+    EXPECT_EQ (validation_only[i].anchor, validation[i].anchor);
+  }
+}
+
 TEST (HumanGenerator, ShippedBvhPosesApply)
 {
   const HumanGenerator generator (assets ());

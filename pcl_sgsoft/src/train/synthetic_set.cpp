@@ -215,7 +215,8 @@ buildSyntheticSet (const SyntheticSetOptions& o, const ShapeInputOptions* input_
 
 void
 loadSyntheticSet (const SyntheticSetOptions& o, const ShapeInputOptions& input_options, const RegisteredSetOptions& common,
-                  TrainingTemplate& t, std::vector<AnchoredShape>& shapes, std::vector<AnchoredShape>* validation)
+                  TrainingTemplate& t, std::vector<AnchoredShape>& shapes, std::vector<AnchoredShape>* validation,
+                  bool with_training_shapes)
 {
   const auto files = buildSyntheticSet (o, &input_options, common.cache_dir);
   const HumanTemplate h = loadHumanTemplate (o.directory);
@@ -235,7 +236,7 @@ loadSyntheticSet (const SyntheticSetOptions& o, const ShapeInputOptions& input_o
   if (validation)
     validation->clear ();
   for (const auto& f : files)
-    if (!f.validation || validation)
+    if (f.validation ? validation != nullptr : with_training_shapes)
       (f.validation ? *validation : shapes).push_back (loadAnchoredShape (f, input_options, common.cache_dir));
 }
 

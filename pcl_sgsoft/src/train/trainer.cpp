@@ -175,12 +175,14 @@ validate (SGSoftNetwork& net, const std::vector<InputTensors>& shapes, const std
   return count ? sum / count : -1;
 }
 
-/** The template and the validation shapes of a run (the training shapes are loaded with them). */
+/** The template, training and validation shapes of a run (synthetic sets: the training shapes
+ * only \a with_training_shapes; registered sets are small and always read whole). */
 void
-loadRunData (const TrainConfig& c, TrainingTemplate& tmpl, std::vector<AnchoredShape>& train, std::vector<AnchoredShape>& val)
+loadRunData (const TrainConfig& c, TrainingTemplate& tmpl, std::vector<AnchoredShape>& train, std::vector<AnchoredShape>& val,
+             bool with_training_shapes = true)
 {
   if (c.synthetic)
-    loadSyntheticSet (c.synthetic_set, c.model.inputs, c.data, tmpl, train, &val);
+    loadSyntheticSet (c.synthetic_set, c.model.inputs, c.data, tmpl, train, &val, with_training_shapes);
   else
     loadRegisteredSet (c.data, c.model.inputs, tmpl, train, c.validation_shapes, &val);
 }
@@ -406,7 +408,7 @@ validateModel (const TrainConfig& c, SGSoftModel& model, std::vector<std::pair<s
     throw ModelError ("validateModel: the model's configuration is not the run's");
   TrainingTemplate tmpl;
   std::vector<AnchoredShape> train, val;
-  loadRunData (c, tmpl, train, val);
+  loadRunData (c, tmpl, train, val, false);
   train.clear ();
   if (val.empty ())
     throw std::runtime_error ("validateModel: the configuration names no validation shapes");

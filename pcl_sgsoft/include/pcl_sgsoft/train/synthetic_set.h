@@ -26,11 +26,12 @@ struct SyntheticSetOptions
   std::uint64_t seed = 1;
 };
 
-/** \brief What variant \a k of a body is. Variants cycle through twelve kinds: isotropic
+/** \brief What variant \a k of a body is. Variants cycle through fourteen kinds: isotropic
  * remeshing, decimation, a noisy point cloud, remeshing with a plane cut and jitter,
  * decimation with jitter, a noisy partial point cloud, a geodesic-ball cut, a coarse
  * remeshing, remeshing then decimation (uneven triangles), rotation with anisotropic scaling,
- * and twice anisotropic remeshing (stretched triangles, uneven density, see remeshAnisotropic()). */
+ * twice anisotropic remeshing (stretched triangles, uneven density, see remeshAnisotropic())
+ * and twice graded remeshing (density growing across the body, see remeshGraded()). */
 std::string
 variantKind (int k);
 
@@ -48,11 +49,12 @@ std::vector<SyntheticShapeFile>
 buildSyntheticSet (const SyntheticSetOptions& options, const ShapeInputOptions* input_options = nullptr,
                    const std::string& cache_dir = "");
 
-/** \brief The template and anchored shapes of a synthetic set for the trainer (built first if needed). */
+/** \brief The template and anchored shapes of a synthetic set for the trainer (built first if needed).
+ * Without \a with_training_shapes only the validation shapes are read (scoring a model file). */
 void
 loadSyntheticSet (const SyntheticSetOptions& options, const ShapeInputOptions& input_options,
                   const RegisteredSetOptions& common, TrainingTemplate& tmpl, std::vector<AnchoredShape>& shapes,
-                  std::vector<AnchoredShape>* validation);
+                  std::vector<AnchoredShape>* validation, bool with_training_shapes = true);
 
 /** \brief The training (not validation) shapes among \a files (from buildSyntheticSet()) with
  * their anchors carried onto another template: a shape vertex anchored to MakeHuman template
