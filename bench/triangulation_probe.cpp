@@ -1,4 +1,5 @@
-// triangulation_probe stats MESH...: how each mesh is triangulated: vertex count, triangle shape
+// triangulation_probe stats MESH...: how each mesh is triangulated: what loading repaired, boundary
+//   edges and Euler characteristic (2 for a closed genus-0 surface), vertex count, triangle shape
 //   (median and 90th percentile of longest edge^2 / (4/sqrt(3) area), 1 = equilateral), the
 //   density gradient (vertex areas regressed in log on position: mean area of the last tenth of
 //   the vertices along that direction over the first tenth), the sd of log vertex area, and the
@@ -10,6 +11,7 @@
 #include <pcl_sgsoft/eval/benchmark_dataset.h>
 #include <pcl_sgsoft/mesh/surface_io.h>
 #include <pcl_sgsoft/mesh/surface_properties.h>
+#include <pcl_sgsoft/mesh/surface_validation.h>
 #include <pcl_sgsoft/synth/augmentation.h>
 
 #include <Eigen/Dense>
@@ -36,7 +38,19 @@ quantile (std::vector<double> v, double q)
 void
 printStats (const std::string& path)
 {
-  const Surface s = loadSurface (path);
+  Surface s = readSurfaceUnchecked (path);
+  const ValidationReport report = validateSurface (s);
+  std::map<std::pair<int, int>, int> edge_faces;
+  for (int f = 0; f < s.numFaces (); ++f)
+    for (int c = 0; c < 3; ++c)
+    {
+      const int a = s.faces (f, c), b = s.faces (f, (c + 1) % 3);
+      ++edge_faces[{std::min (a, b), std::max (a, b)}];
+    }
+  long boundary = 0;
+  for (const auto& e : edge_faces)
+    boundary += e.second == 1;
+  const long euler = static_cast<long> (s.numVertices ()) - static_cast<long> (edge_faces.size ()) + s.numFaces ();
   std::vector<double> shape;
   for (int f = 0; f < s.numFaces (); ++f)
   {
@@ -88,7 +102,10 @@ printStats (const std::string& path)
     for (const auto& n : neighbours)
       ++valence[static_cast<int> (n.size ())];
   }
-  std::cout << path << ": " << s.numVertices () << " vertices; triangle shape median " << std::fixed
+  std::cout << path << ": faces dropped on loading " << report.degenerate_faces_dropped + report.duplicate_faces_dropped +
+                   report.non_manifold_faces_dropped
+            << ", isolated vertices " << report.isolated_vertices_kept << ", boundary edges " << boundary
+            << ", Euler characteristic " << euler << "; " << s.numVertices () << " vertices; triangle shape median " << std::fixed
             << std::setprecision (2) << quantile (shape, 0.5) << ", p90 " << quantile (shape, 0.9)
             << "; density gradient (area of last over first tenth) " << std::exp ((high - low) / tenth)
             << "; sd log area " << sd << "; valence";

@@ -247,10 +247,15 @@ trainModel (const TrainConfig& c, bool restart)
   if (!c.init_model.empty ())
   {
     // A continuation: the network keeps the standardisation it was trained with.
-    const auto init = SGSoftModel::load (c.init_model);
-    if (modelConfigToJson (init->config ()) != modelConfigToJson (c.model))
-      throw ModelError (c.init_model + ": init_model's model configuration is not this run's");
-    model.copyParametersFrom (*init);
+    const auto init = SGSoftModel::load (c.init_model); // its errors name the file
+    try
+    {
+      model.copyParametersFrom (*init);
+    }
+    catch (const ModelError& e)
+    {
+      throw ModelError (c.init_model + " (init_model): " + e.what ());
+    }
     std::cerr << "starting from " << c.init_model << "\n";
   }
   else
