@@ -2,8 +2,10 @@
 // agrees between two shapes at their ground-truth correspondences (Pearson correlation per
 // channel), and the Euclidean error (/ sqrt(area), x100) of nearest-neighbour maps built from
 // the spectral channels, the local-frame channels and the model's descriptors. A diagnostic for
-// discretisation robustness, and of the orientation channels (uncentred correlation, since
-// their sign is the point) (for example FAUST_r against FAUST_a): run by hand.
+// discretisation robustness, and of the orientation channels (uncentred correlation and sign
+// agreement, since their sign is the point) (for example FAUST_r against FAUST_a). Last, the
+// model's map error with one group of input channels held constant, which shows what its
+// left-right decision rests on: run by hand.
 #include <pcl_sgsoft/descriptors/orientation_descriptors.h>
 #include <pcl_sgsoft/eval/benchmark_dataset.h>
 #include <pcl_sgsoft/eval/sgsoft_method.h>
@@ -126,6 +128,35 @@ main (int argc, char** argv)
               << "  all inputs: " << mapError (fs, ft, DescriptorMetric::Euclidean, tgt, gs, gt) << "\n"
               << "  model descriptors: "
               << mapError (model->describe (si), model->describe (ti), DescriptorMetric::Cosine, tgt, gs, gt) << "\n";
+    // Which inputs the model's left-right decision rests on: the map error with one group of
+    // channels replaced by its mean over the two shapes.
+    const Eigen::RowVectorXf mean = 0.5f * (si.features.colwise ().mean () + ti.features.colwise ().mean ());
+    const int local_end = spectral + localFrameDescriptorSize (options.local);
+    const std::vector<std::pair<std::string, std::pair<int, int>>> groups{
+        {"spectral", {0, spectral}}, {"local-frame", {spectral, local_end}},
+        {"orientation", {local_end, static_cast<int> (si.features.cols ())}}};
+    {
+      // The local-frame moments odd in the frame's third axis (the ones a reflection negates).
+      ShapeInputs s2 = si, t2 = ti;
+      for (ShapeInputs* in : {&s2, &t2})
+        for (int r = 0; r < static_cast<int> (options.local.radii.size ()); ++r)
+          for (int k : {6, 7, 8, 11})
+          {
+            const int c = spectral + kLocalFrameValuesPerRadius * r + k;
+            in->features.col (c).setConstant (mean[c]);
+          }
+      std::cout << "  model descriptors without the odd local-frame moments: "
+                << mapError (model->describe (s2), model->describe (t2), DescriptorMetric::Cosine, tgt, gs, gt) << "\n";
+    }
+    for (const auto& [name, range] : groups)
+    {
+      ShapeInputs s2 = si, t2 = ti;
+      for (ShapeInputs* in : {&s2, &t2})
+        for (int c = range.first; c < range.second; ++c)
+          in->features.col (c).setConstant (mean[c]);
+      std::cout << "  model descriptors without the " << name << " channels: "
+                << mapError (model->describe (s2), model->describe (t2), DescriptorMetric::Cosine, tgt, gs, gt) << "\n";
+    }
   }
   catch (const std::exception& e)
   {

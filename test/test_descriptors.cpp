@@ -63,6 +63,18 @@ TEST (LocalFrameDescriptors, InvariantToRigidMotionAndScaleButNotToMirroring)
   EXPECT_GT (relativeDifference (d, localFrameDescriptors (sgsoft_test::mirrored (s))), 0.1);
 }
 
+TEST (LocalFrameDescriptors, AReflectionNegatesExactlyTheOddMoments)
+{
+  const Surface s = sgsoft_test::makeBumpyShape (3000);
+  const DescriptorMatrix d = localFrameDescriptors (s), m = localFrameDescriptors (sgsoft_test::mirrored (s));
+  DescriptorMatrix expected = d;
+  for (int r = 0; r < static_cast<int> (LocalFrameOptions ().radii.size ()); ++r)
+    for (int k : kLocalFrameOddMoments)
+      expected.col (kLocalFrameValuesPerRadius * r + k) *= -1.0f;
+  EXPECT_LT (relativeDifference (expected, m), 1e-3);
+  EXPECT_GT (relativeDifference (d, m), 0.1); // the odd moments are not all near zero
+}
+
 TEST (LocalFrameDescriptors, WorkOnPointClouds)
 {
   Surface cloud = sgsoft_test::makeBumpyShape (2000);

@@ -152,6 +152,68 @@ TEST (ModelConfig, OrientationPairs)
   }
 }
 
+TEST (ModelConfig, LocalOddMoments)
+{
+  // Kept unless a configuration says otherwise (older model files keep them); read back as
+  // written; leaving them out with no orientation channels would leave no handedness at all.
+  EXPECT_TRUE (modelConfigFromJson ("{}").inputs.local.odd_moments);
+  ModelConfig c = smallConfig ();
+  c.inputs.local.odd_moments = false;
+  EXPECT_FALSE (modelConfigFromJson (modelConfigToJson (c)).inputs.local.odd_moments);
+  try
+  {
+    modelConfigFromJson (R"({"inputs": {"local_odd_moments": false}})");
+    FAIL () << "expected an error";
+  }
+  catch (const std::runtime_error& e)
+  {
+    EXPECT_NE (std::string (e.what ()).find ("local_odd_moments"), std::string::npos) << e.what ();
+  }
+}
+
+TEST (ShapeInputs, WithoutOddMomentsOnlyTheOrientationChannelsTellAMirrorImage)
+{
+  const Surface s = sgsoft_test::makeBumpyShape (1500);
+  auto o = smallConfig ().inputs;
+  o.local.odd_moments = false;
+  const ShapeInputs a = computeShapeInputs (s, o), m = computeShapeInputs (sgsoft_test::mirrored (s), o);
+  const int spectral = o.spectral.hks_scales + o.spectral.wks_energies, local = localFrameDescriptorSize (o.local);
+  const int orientation = static_cast<int> (o.orientation.pairs.size ());
+  ASSERT_EQ (a.features.cols (), spectral + local + orientation);
+  for (int r = 0; r < static_cast<int> (o.local.radii.size ()); ++r)
+    for (int k : kLocalFrameOddMoments)
+      EXPECT_EQ (a.features.col (spectral + kLocalFrameValuesPerRadius * r + k).cwiseAbs ().maxCoeff (), 0.0f);
+  // Spectral and local channels agree with the mirror image's; the orientation channels are negated.
+  const auto block = [] (const ShapeInputs& in, int first, int count) -> DescriptorMatrix {
+    return in.features.middleCols (first, count);
+  };
+  const auto relative = [] (const DescriptorMatrix& x, const DescriptorMatrix& y) { return (x - y).norm () / x.norm (); };
+  EXPECT_LT (relative (block (a, 0, spectral + local), block (m, 0, spectral + local)), 1e-3);
+  EXPECT_LT (relative (block (a, spectral + local, orientation), -block (m, spectral + local, orientation)), 1e-3);
+  // With them (the default), the local channels differ too.
+  const auto d = smallConfig ().inputs;
+  const ShapeInputs b = computeShapeInputs (s, d), bm = computeShapeInputs (sgsoft_test::mirrored (s), d);
+  EXPECT_GT (relative (block (b, spectral, local), block (bm, spectral, local)), 0.1);
+}
+
+TEST (SGSoftModel, ParametersCarryOverToAModelWithoutOddMoments)
+{
+  // A continuation may drop the odd local moments (no tensor changes shape); anything else
+  // that differs is refused.
+  const ModelConfig with = smallConfig ();
+  ModelConfig without = with;
+  without.inputs.local.odd_moments = false;
+  const SGSoftModel source (with, 3);
+  SGSoftModel target (without, 4);
+  target.copyParametersFrom (source);
+  const ShapeInputs in = computeShapeInputs (sgsoft_test::makeBumpyShape (800), without.inputs);
+  EXPECT_TRUE (target.describe (in) == source.describe (in)) << "the same inputs, the same weights";
+  ModelConfig wider = with;
+  wider.descriptor_dim += 8;
+  SGSoftModel other (wider, 5);
+  EXPECT_THROW (other.copyParametersFrom (source), ModelError);
+}
+
 TEST (ShapeInputs, IsolatedVerticesTakeTheirNearestMeshVertexInputs)
 {
   // Validation keeps isolated vertices (indices match the file). They must not enter the

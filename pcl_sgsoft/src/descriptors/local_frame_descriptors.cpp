@@ -176,7 +176,7 @@ localFrameDescriptors (const Surface& surface, const LocalFrameOptions& options)
         m[3] += wj * c * c;
         m[4] += wj * a * c;     // bending along x
         m[5] += wj * a * a * a; // asymmetry along x (>= 0 by the sign rule)
-        m[6] += wj * b * c;     // odd in y: changes sign under reflection
+        m[6] += wj * b * c;     // odd in y: changes sign under reflection (kLocalFrameOddMoments)
         m[7] += wj * a * b;     // odd in y
         m[8] += wj * a * b * c; // odd in y
         m[9] += wj * b * b * c;

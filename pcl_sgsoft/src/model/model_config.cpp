@@ -27,6 +27,7 @@ modelConfigToJson (const ModelConfig& c)
         {"wks_log_lambda_max", in.spectral.wks_log_lambda_max},
         {"local_radii", in.local.radii},
         {"local_area_weighted", in.local.area_weighted},
+        {"local_odd_moments", in.local.odd_moments},
         {"orientation_pairs", in.orientation.pairs}}},
       {"vertex_width", c.vertex_width},
       {"token_width", c.token_width},
@@ -77,6 +78,7 @@ modelConfigFromJson (const std::string& text)
       get (in, "wks_log_lambda_max", c.inputs.spectral.wks_log_lambda_max);
       get (in, "local_radii", c.inputs.local.radii);
       get (in, "local_area_weighted", c.inputs.local.area_weighted);
+      get (in, "local_odd_moments", c.inputs.local.odd_moments);
       // A list of [f, g] spectral-channel pairs, or "default" (defaultOrientationPairs); absent:
       // none, as in models saved before these channels existed.
       if (in.contains ("orientation_pairs") && in["orientation_pairs"].is_string ())
@@ -108,6 +110,9 @@ modelConfigFromJson (const std::string& text)
     if (f < 0 || g < 0 || f >= spectral || g >= spectral)
       throw std::runtime_error ("model configuration: orientation pair [" + std::to_string (f) + ", " + std::to_string (g) +
                                 "] names a channel outside the " + std::to_string (spectral) + " spectral ones");
+  if (!c.inputs.local.odd_moments && c.inputs.orientation.pairs.empty ())
+    throw std::runtime_error ("model configuration: local_odd_moments false with no orientation_pairs leaves the "
+                              "inputs blind to left and right");
   if (c.token_width % c.heads != 0 || c.layers < 1 || c.descriptor_dim < 1 || c.parts < 1 || c.inputs.centres < 1)
     throw std::runtime_error ("model configuration out of range (token_width must divide by heads; sizes >= 1)");
   return c;

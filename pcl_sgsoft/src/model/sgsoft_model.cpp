@@ -113,7 +113,9 @@ SGSoftModel::average (const std::vector<ConstPtr>& models)
 void
 SGSoftModel::copyParametersFrom (const SGSoftModel& other)
 {
-  if (modelConfigToJson (other.config ()) != modelConfigToJson (config ()))
+  ModelConfig comparable = other.config ();
+  comparable.inputs.local.odd_moments = config ().inputs.local.odd_moments;
+  if (modelConfigToJson (comparable) != modelConfigToJson (config ()))
     throw ModelError ("copyParametersFrom: the models have different configurations");
   torch::NoGradGuard no_grad;
   const auto source = tensorsOf (other.impl_->network);

@@ -100,7 +100,7 @@ inputsOfReferencedVertices (const Surface& surface, const ShapeInputOptions& o, 
 
   in.features.resize (n, hks.cols () + wks.cols () + local.cols ());
   in.features << hks, wks, local;
-  appendOrientationChannels (unit, o, in);
+  completeShapeInputs (unit, o, in);
   if (timings)
     *timings = t;
   return in;
@@ -154,8 +154,15 @@ computeShapeInputs (const Surface& surface, const ShapeInputOptions& o, ShapeInp
 }
 
 void
-appendOrientationChannels (const Surface& surface, const ShapeInputOptions& o, ShapeInputs& in)
+completeShapeInputs (const Surface& surface, const ShapeInputOptions& o, ShapeInputs& in)
 {
+  if (!o.local.odd_moments)
+  {
+    const int first = o.spectral.hks_scales + o.spectral.wks_energies;
+    for (std::size_t r = 0; r < o.local.radii.size (); ++r)
+      for (int k : kLocalFrameOddMoments)
+        in.features.col (first + kLocalFrameValuesPerRadius * static_cast<int> (r) + k).setZero ();
+  }
   if (o.orientation.pairs.empty ())
     return;
   const int spectral = o.spectral.hks_scales + o.spectral.wks_energies;

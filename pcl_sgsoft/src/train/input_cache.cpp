@@ -10,7 +10,7 @@ namespace pcl {
 namespace sgsoft {
 namespace {
 
-/** Inputs without orientation channels, from the cache or computed and stored. */
+/** Inputs before completeShapeInputs(), from the cache or computed and stored. */
 ShapeInputs
 cachedStoredInputs (const std::string& mesh_path, const Surface& surface, const ShapeInputOptions& o,
                     const std::string& cache_dir)
@@ -42,12 +42,13 @@ cachedShapeInputs (const std::string& mesh_path, const Surface& surface, const S
 {
   if (cache_dir.empty ())
     return computeShapeInputs (surface, o);
-  // The cache holds inputs without the orientation channels (milliseconds to add), so caches
-  // made before those channels existed stay valid.
+  // The cache holds inputs before completeShapeInputs() (orientation channels, milliseconds to
+  // add; odd local moments kept), so caches made before those options existed stay valid.
   ShapeInputOptions stored = o;
   stored.orientation.pairs.clear ();
+  stored.local.odd_moments = true;
   ShapeInputs in = cachedStoredInputs (mesh_path, surface, stored, cache_dir);
-  appendOrientationChannels (surface, o, in);
+  completeShapeInputs (surface, o, in);
   return in;
 }
 

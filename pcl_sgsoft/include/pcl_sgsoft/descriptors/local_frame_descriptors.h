@@ -19,6 +19,12 @@ struct LocalFrameOptions
   /** Mesh neighbours weighted by vertex area (density-independent). false: plain vertex
    * averages, as the first shipped human model was trained with. */
   bool area_weighted = true;
+  /** false: the moments odd in the frame's third axis (the ones a reflection negates, see
+   * kLocalFrameOddMoments) are set to zero by the network's input pipeline, so that the
+   * inputs tell left from right only through the orientation channels, which are smooth.
+   * The moments at small radii depend on the sampling, and a model that leans on them can
+   * mirror a whole real body (measured: docs/BENCHMARKS.md). */
+  bool odd_moments = true;
 };
 
 /** \brief Number of values per vertex for \a options (kLocalFrameValuesPerRadius per radius). */
@@ -26,6 +32,10 @@ int
 localFrameDescriptorSize (const LocalFrameOptions& options = LocalFrameOptions ());
 
 constexpr int kLocalFrameValuesPerRadius = 12;
+
+/** \brief Positions, within each radius's kLocalFrameValuesPerRadius values, of the moments odd
+ * in the frame's third axis: a reflection of the surface negates exactly these. */
+constexpr int kLocalFrameOddMoments[4] = {6, 7, 8, 11};
 
 /** \brief Consistently oriented normals of a bare point cloud: PCA normals of 16-point
  * neighbourhoods, orientation carried over a minimum spanning tree of the neighbour graph

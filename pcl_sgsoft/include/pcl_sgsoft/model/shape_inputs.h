@@ -57,11 +57,12 @@ ShapeInputs
 computeShapeInputs (const Surface& surface, const ShapeInputOptions& options = ShapeInputOptions (),
                     ShapeInputTimings* timings = nullptr);
 
-/** \brief Appends the orientation channels of \a options to inputs computed without them
- * (computeShapeInputs() does this itself; the input cache stores inputs without them, since
- * they cost milliseconds, and adds them on load). */
+/** \brief The last, cheap step of computeShapeInputs(), for inputs computed without it: appends
+ * the orientation channels of \a options and zeroes the odd local-frame moments when
+ * \a options leaves them out. The input cache stores inputs before this step (so caches stay
+ * valid across these options) and applies it on load. */
 void
-appendOrientationChannels (const Surface& surface, const ShapeInputOptions& options, ShapeInputs& inputs);
+completeShapeInputs (const Surface& surface, const ShapeInputOptions& options, ShapeInputs& inputs);
 
 /** \brief Binary cache of ShapeInputs (per-shape preprocessing is the slow part of training). */
 void
