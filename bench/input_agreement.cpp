@@ -135,17 +135,21 @@ main (int argc, char** argv)
     const std::vector<std::pair<std::string, std::pair<int, int>>> groups{
         {"spectral", {0, spectral}}, {"local-frame", {spectral, local_end}},
         {"orientation", {local_end, static_cast<int> (si.features.cols ())}}};
+    // The local-frame moments odd in the frame's third axis (the ones a reflection negates):
+    // all of them, and those below the largest radius.
+    for (const bool all_radii : {true, false})
     {
-      // The local-frame moments odd in the frame's third axis (the ones a reflection negates).
       ShapeInputs s2 = si, t2 = ti;
+      const int radii = static_cast<int> (options.local.radii.size ());
       for (ShapeInputs* in : {&s2, &t2})
-        for (int r = 0; r < static_cast<int> (options.local.radii.size ()); ++r)
-          for (int k : {6, 7, 8, 11})
+        for (int r = 0; r < (all_radii ? radii : radii - 1); ++r)
+          for (int k : kLocalFrameOddMoments)
           {
             const int c = spectral + kLocalFrameValuesPerRadius * r + k;
             in->features.col (c).setConstant (mean[c]);
           }
-      std::cout << "  model descriptors without the odd local-frame moments: "
+      std::cout << "  model descriptors without the odd local-frame moments"
+                << (all_radii ? "" : " below the largest radius") << ": "
                 << mapError (model->describe (s2), model->describe (t2), DescriptorMetric::Cosine, tgt, gs, gt) << "\n";
     }
     for (const auto& [name, range] : groups)

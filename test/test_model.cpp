@@ -190,20 +190,6 @@ TEST (ShapeInputs, WithoutOddMomentsOnlyTheOrientationChannelsTellAMirrorImage)
   const auto relative = [] (const DescriptorMatrix& x, const DescriptorMatrix& y) { return (x - y).norm () / x.norm (); };
   EXPECT_LT (relative (block (a, 0, spectral + local), block (m, 0, spectral + local)), 1e-3);
   EXPECT_LT (relative (block (a, spectral + local, orientation), -block (m, spectral + local, orientation)), 1e-3);
-  // Kept from a radius on: zero below it, the moments themselves from it.
-  auto from_largest = smallConfig ().inputs;
-  ASSERT_GE (from_largest.local.radii.size (), 2u);
-  from_largest.local.odd_moments_min_radius = from_largest.local.radii.back ();
-  const ShapeInputs c = computeShapeInputs (s, from_largest), all = computeShapeInputs (s, smallConfig ().inputs);
-  for (int r = 0; r < static_cast<int> (o.local.radii.size ()); ++r)
-    for (int k : kLocalFrameOddMoments)
-    {
-      const int col = spectral + kLocalFrameValuesPerRadius * r + k;
-      if (r + 1 < static_cast<int> (o.local.radii.size ()))
-        EXPECT_EQ (c.features.col (col).cwiseAbs ().maxCoeff (), 0.0f) << "radius " << r;
-      else
-        EXPECT_TRUE (c.features.col (col) == all.features.col (col)) << "largest radius, moment " << k;
-    }
   // With them (the default), the local channels differ too.
   const auto d = smallConfig ().inputs;
   const ShapeInputs b = computeShapeInputs (s, d), bm = computeShapeInputs (sgsoft_test::mirrored (s), d);

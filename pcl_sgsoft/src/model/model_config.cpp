@@ -2,7 +2,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <algorithm>
 #include <stdexcept>
 
 namespace pcl {
@@ -29,7 +28,6 @@ modelConfigToJson (const ModelConfig& c)
         {"local_radii", in.local.radii},
         {"local_area_weighted", in.local.area_weighted},
         {"local_odd_moments", in.local.odd_moments},
-        {"local_odd_moments_min_radius", in.local.odd_moments_min_radius},
         {"orientation_pairs", in.orientation.pairs}}},
       {"vertex_width", c.vertex_width},
       {"token_width", c.token_width},
@@ -81,7 +79,6 @@ modelConfigFromJson (const std::string& text)
       get (in, "local_radii", c.inputs.local.radii);
       get (in, "local_area_weighted", c.inputs.local.area_weighted);
       get (in, "local_odd_moments", c.inputs.local.odd_moments);
-      get (in, "local_odd_moments_min_radius", c.inputs.local.odd_moments_min_radius);
       // A list of [f, g] spectral-channel pairs, or "default" (defaultOrientationPairs); absent:
       // none, as in models saved before these channels existed.
       if (in.contains ("orientation_pairs") && in["orientation_pairs"].is_string ())
@@ -113,11 +110,7 @@ modelConfigFromJson (const std::string& text)
     if (f < 0 || g < 0 || f >= spectral || g >= spectral)
       throw std::runtime_error ("model configuration: orientation pair [" + std::to_string (f) + ", " + std::to_string (g) +
                                 "] names a channel outside the " + std::to_string (spectral) + " spectral ones");
-  const auto& radii = c.inputs.local.radii;
-  const bool odd_kept = c.inputs.local.odd_moments &&
-                        std::any_of (radii.begin (), radii.end (),
-                                     [&] (double r) { return r >= c.inputs.local.odd_moments_min_radius; });
-  if (!odd_kept && c.inputs.orientation.pairs.empty ())
+  if (!c.inputs.local.odd_moments && c.inputs.orientation.pairs.empty ())
     throw std::runtime_error ("model configuration: local_odd_moments false with no orientation_pairs leaves the "
                               "inputs blind to left and right");
   if (c.token_width % c.heads != 0 || c.layers < 1 || c.descriptor_dim < 1 || c.parts < 1 || c.inputs.centres < 1)

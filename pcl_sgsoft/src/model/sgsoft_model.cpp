@@ -115,7 +115,6 @@ SGSoftModel::copyParametersFrom (const SGSoftModel& other)
 {
   ModelConfig comparable = other.config ();
   comparable.inputs.local.odd_moments = config ().inputs.local.odd_moments;
-  comparable.inputs.local.odd_moments_min_radius = config ().inputs.local.odd_moments_min_radius;
   if (modelConfigToJson (comparable) != modelConfigToJson (config ()))
     throw ModelError ("copyParametersFrom: the models have different configurations");
   torch::NoGradGuard no_grad;

@@ -156,11 +156,11 @@ computeShapeInputs (const Surface& surface, const ShapeInputOptions& o, ShapeInp
 void
 completeShapeInputs (const Surface& surface, const ShapeInputOptions& o, ShapeInputs& in)
 {
+  if (!o.local.odd_moments)
   {
     const int first = o.spectral.hks_scales + o.spectral.wks_energies;
     for (std::size_t r = 0; r < o.local.radii.size (); ++r)
-      if (!o.local.odd_moments || o.local.radii[r] < o.local.odd_moments_min_radius)
-        for (int k : kLocalFrameOddMoments)
+      for (int k : kLocalFrameOddMoments)
         in.features.col (first + kLocalFrameValuesPerRadius * static_cast<int> (r) + k).setZero ();
   }
   if (o.orientation.pairs.empty ())

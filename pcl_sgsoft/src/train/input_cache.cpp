@@ -47,7 +47,6 @@ cachedShapeInputs (const std::string& mesh_path, const Surface& surface, const S
   ShapeInputOptions stored = o;
   stored.orientation.pairs.clear ();
   stored.local.odd_moments = true;
-  stored.local.odd_moments_min_radius = 0.0;
   ShapeInputs in = cachedStoredInputs (mesh_path, surface, stored, cache_dir);
   completeShapeInputs (surface, o, in);
   return in;

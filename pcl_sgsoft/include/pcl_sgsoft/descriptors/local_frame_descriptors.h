@@ -25,10 +25,6 @@ struct LocalFrameOptions
    * The moments at small radii depend on the sampling, and a model that leans on them can
    * mirror a whole real body (measured: docs/BENCHMARKS.md). */
   bool odd_moments = true;
-  /** The odd moments are kept only at radii at least this large (0: at every radius). At
-   * small radii they follow the triangulation (correlation near 0 between a FAUST_r shape
-   * and its re-triangulation, against 0.7-0.8 at 0.12: bench/input_agreement). */
-  double odd_moments_min_radius = 0.0;
 };
 
 /** \brief Number of values per vertex for \a options (kLocalFrameValuesPerRadius per radius). */

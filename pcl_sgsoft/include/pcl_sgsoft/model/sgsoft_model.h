@@ -56,9 +56,9 @@ public:
   average (const std::vector<ConstPtr>& models);
 
   /** \brief Overwrites this model's parameters and input standardisation with \a other's
-   * (to continue training from a model file). The configurations may differ in which odd
-   * local-frame moments are kept (LocalFrameOptions::odd_moments and odd_moments_min_radius),
-   * since that changes no tensor: a continuation can learn to do without them.
+   * (to continue training from a model file). The configurations may differ in whether the
+   * odd local-frame moments are kept (LocalFrameOptions::odd_moments), since that changes no
+   * tensor: a continuation can learn to do without them.
    * \throws ModelError when the configurations differ otherwise. */
   void
   copyParametersFrom (const SGSoftModel& other);
