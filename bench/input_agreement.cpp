@@ -132,33 +132,35 @@ main (int argc, char** argv)
     // channels replaced by its mean over the two shapes.
     const Eigen::RowVectorXf mean = 0.5f * (si.features.colwise ().mean () + ti.features.colwise ().mean ());
     const int local_end = spectral + localFrameDescriptorSize (options.local);
-    const std::vector<std::pair<std::string, std::pair<int, int>>> groups{
-        {"spectral", {0, spectral}}, {"local-frame", {spectral, local_end}},
-        {"orientation", {local_end, static_cast<int> (si.features.cols ())}}};
-    // The local-frame moments odd in the frame's third axis (the ones a reflection negates):
-    // all of them, and those below the largest radius.
-    for (const bool all_radii : {true, false})
+    auto range = [] (int first, int end) {
+      std::vector<int> columns;
+      for (int c = first; c < end; ++c)
+        columns.push_back (c);
+      return columns;
+    };
+    // The local-frame moments odd in the frame's third axis (the ones a reflection negates),
+    // at the radii below \a radius_end.
+    auto odd_moments = [&] (int radius_end) {
+      std::vector<int> columns;
+      for (int r = 0; r < radius_end; ++r)
+        for (int k : kLocalFrameOddMoments)
+          columns.push_back (spectral + kLocalFrameValuesPerRadius * r + k);
+      return columns;
+    };
+    const int radii = static_cast<int> (options.local.radii.size ());
+    const std::vector<std::pair<std::string, std::vector<int>>> held{
+        {"the odd local-frame moments", odd_moments (radii)},
+        {"the odd local-frame moments below the largest radius", odd_moments (radii - 1)},
+        {"the spectral channels", range (0, spectral)},
+        {"the local-frame channels", range (spectral, local_end)},
+        {"the orientation channels", range (local_end, static_cast<int> (si.features.cols ()))}};
+    for (const auto& [name, columns] : held)
     {
       ShapeInputs s2 = si, t2 = ti;
-      const int radii = static_cast<int> (options.local.radii.size ());
       for (ShapeInputs* in : {&s2, &t2})
-        for (int r = 0; r < (all_radii ? radii : radii - 1); ++r)
-          for (int k : kLocalFrameOddMoments)
-          {
-            const int c = spectral + kLocalFrameValuesPerRadius * r + k;
-            in->features.col (c).setConstant (mean[c]);
-          }
-      std::cout << "  model descriptors without the odd local-frame moments"
-                << (all_radii ? "" : " below the largest radius") << ": "
-                << mapError (model->describe (s2), model->describe (t2), DescriptorMetric::Cosine, tgt, gs, gt) << "\n";
-    }
-    for (const auto& [name, range] : groups)
-    {
-      ShapeInputs s2 = si, t2 = ti;
-      for (ShapeInputs* in : {&s2, &t2})
-        for (int c = range.first; c < range.second; ++c)
+        for (int c : columns)
           in->features.col (c).setConstant (mean[c]);
-      std::cout << "  model descriptors without the " << name << " channels: "
+      std::cout << "  model descriptors without " << name << ": "
                 << mapError (model->describe (s2), model->describe (t2), DescriptorMetric::Cosine, tgt, gs, gt) << "\n";
     }
   }
