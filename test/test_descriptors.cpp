@@ -9,15 +9,7 @@
 
 using namespace pcl::sgsoft;
 
-namespace {
-
-double
-relativeDifference (const DescriptorMatrix& a, const DescriptorMatrix& b)
-{
-  return (a - b).norm () / a.norm ();
-}
-
-} // namespace
+using sgsoft_test::relativeDifference;
 
 TEST (Laplacian, EigenpairsAreMassOrthonormalAndStartAtZero)
 {

@@ -32,6 +32,21 @@ errorOf (const std::string& path)
   return "";
 }
 
+/** The message of the error modelConfigFromJson() throws for \a json ("" when it accepts it). */
+std::string
+configErrorOf (const std::string& json)
+{
+  try
+  {
+    modelConfigFromJson (json);
+  }
+  catch (const std::runtime_error& e)
+  {
+    return e.what ();
+  }
+  return "";
+}
+
 } // namespace
 
 TEST (SGSoftModel, DescriptorsAreUnitAndInvariantToRigidMotionAndScale)
@@ -141,15 +156,8 @@ TEST (ModelConfig, OrientationPairs)
   EXPECT_EQ (d.inputs.orientation.pairs, defaultOrientationPairs (16, 16).pairs);
   EXPECT_EQ (inputChannels (d.inputs), 16 + 16 + localFrameDescriptorSize () + 12);
   EXPECT_TRUE (modelConfigFromJson (R"({"inputs": {"centres": 64}})").inputs.orientation.pairs.empty ());
-  try
-  {
-    modelConfigFromJson (R"({"inputs": {"orientation_pairs": [[0, 99]]}})");
-    FAIL () << "expected an error";
-  }
-  catch (const std::runtime_error& e)
-  {
-    EXPECT_NE (std::string (e.what ()).find ("[0, 99]"), std::string::npos) << e.what ();
-  }
+  const std::string error = configErrorOf (R"({"inputs": {"orientation_pairs": [[0, 99]]}})");
+  EXPECT_NE (error.find ("[0, 99]"), std::string::npos) << "error: '" << error << "'";
 }
 
 TEST (ModelConfig, LocalOddMoments)
@@ -160,15 +168,8 @@ TEST (ModelConfig, LocalOddMoments)
   ModelConfig c = smallConfig ();
   c.inputs.local.odd_moments = false;
   EXPECT_FALSE (modelConfigFromJson (modelConfigToJson (c)).inputs.local.odd_moments);
-  try
-  {
-    modelConfigFromJson (R"({"inputs": {"local_odd_moments": false}})");
-    FAIL () << "expected an error";
-  }
-  catch (const std::runtime_error& e)
-  {
-    EXPECT_NE (std::string (e.what ()).find ("local_odd_moments"), std::string::npos) << e.what ();
-  }
+  const std::string error = configErrorOf (R"({"inputs": {"local_odd_moments": false}})");
+  EXPECT_NE (error.find ("local_odd_moments"), std::string::npos) << "error: '" << error << "'";
 }
 
 TEST (ShapeInputs, WithoutOddMomentsOnlyTheOrientationChannelsTellAMirrorImage)
@@ -187,13 +188,12 @@ TEST (ShapeInputs, WithoutOddMomentsOnlyTheOrientationChannelsTellAMirrorImage)
   const auto block = [] (const ShapeInputs& in, int first, int count) -> DescriptorMatrix {
     return in.features.middleCols (first, count);
   };
-  const auto relative = [] (const DescriptorMatrix& x, const DescriptorMatrix& y) { return (x - y).norm () / x.norm (); };
-  EXPECT_LT (relative (block (a, 0, spectral + local), block (m, 0, spectral + local)), 1e-3);
-  EXPECT_LT (relative (block (a, spectral + local, orientation), -block (m, spectral + local, orientation)), 1e-3);
+  EXPECT_LT (sgsoft_test::relativeDifference (block (a, 0, spectral + local), block (m, 0, spectral + local)), 1e-3);
+  EXPECT_LT (sgsoft_test::relativeDifference (block (a, spectral + local, orientation), -block (m, spectral + local, orientation)), 1e-3);
   // With them (the default), the local channels differ too.
   const auto d = smallConfig ().inputs;
   const ShapeInputs b = computeShapeInputs (s, d), bm = computeShapeInputs (sgsoft_test::mirrored (s), d);
-  EXPECT_GT (relative (block (b, spectral, local), block (bm, spectral, local)), 0.1);
+  EXPECT_GT (sgsoft_test::relativeDifference (block (b, spectral, local), block (bm, spectral, local)), 0.1);
 }
 
 TEST (SGSoftModel, ParametersCarryOverToAModelWithoutOddMoments)

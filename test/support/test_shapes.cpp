@@ -109,6 +109,12 @@ mirrored (const Surface& s)
   return out;
 }
 
+double
+relativeDifference (const pcl::sgsoft::DescriptorMatrix& a, const pcl::sgsoft::DescriptorMatrix& b)
+{
+  return (a - b).norm () / a.norm ();
+}
+
 } // namespace sgsoft_test
 
 namespace sgsoft_test {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <pcl_sgsoft/mesh/surface.h>
+#include <pcl_sgsoft/registration/descriptor_matching.h>
 
 #include <string>
 
@@ -38,6 +39,10 @@ rigidlyMoved (const pcl::sgsoft::Surface& s, double scale = 1.0);
 /** \a s reflected in the x = 0 plane (faces reoriented so normals stay outward). */
 pcl::sgsoft::Surface
 mirrored (const pcl::sgsoft::Surface& s);
+
+/** |a - b| / |a| (Frobenius norms). */
+double
+relativeDifference (const pcl::sgsoft::DescriptorMatrix& a, const pcl::sgsoft::DescriptorMatrix& b);
 
 } // namespace sgsoft_test
 
