@@ -26,3 +26,7 @@ target_link_libraries(input_agreement PRIVATE pcl_sgsoft)
 # re-triangulated with their ground truth carried (discretisation robustness).
 add_executable(triangulation_probe triangulation_probe.cpp)
 target_link_libraries(triangulation_probe PRIVATE pcl_sgsoft)
+
+# Whether each shape's map onto a model's reference shape keeps orientation, as read and mirrored.
+add_executable(handedness_probe handedness_probe.cpp)
+target_link_libraries(handedness_probe PRIVATE pcl_sgsoft)

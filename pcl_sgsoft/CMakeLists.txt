@@ -15,6 +15,7 @@ add_library(pcl_sgsoft SHARED
   src/geodesics/farthest_point_sampling.cpp
   src/geodesics/grouping.cpp
   src/registration/descriptor_matching.cpp
+  src/registration/map_orientation.cpp
   src/registration/sgsoft_registration.cpp
   src/descriptors/laplacian.cpp
   src/descriptors/spectral_descriptors.cpp

@@ -20,6 +20,7 @@ set(SGSOFT_TESTS
   test_synth
   test_registration
   test_point_clouds
+  test_handedness
 )
 foreach(name ${SGSOFT_TESTS})
   add_executable(${name} ${name}.cpp)

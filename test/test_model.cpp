@@ -98,6 +98,16 @@ TEST (SGSoftModel, AveragedModelsAreTheParameterMean)
   ModelConfig other = smallConfig ();
   other.descriptor_dim = 8;
   EXPECT_THROW (SGSoftModel::average ({a, std::make_shared<SGSoftModel> (other, 1)}), ModelError);
+  // Models that differ only in whether the odd moments are kept have the same tensors: they
+  // average, into the first model's configuration.
+  ModelConfig without = smallConfig ();
+  without.inputs.local.odd_moments = false;
+  const auto c = std::make_shared<SGSoftModel> (without, 2);
+  c->copyParametersFrom (*b);
+  const auto mixed = SGSoftModel::average ({a, c});
+  EXPECT_TRUE (mixed->config ().inputs.local.odd_moments);
+  EXPECT_TRUE (mixed->describe (inputs) == mean->describe (inputs));
+  EXPECT_FALSE (SGSoftModel::average ({c, a})->config ().inputs.local.odd_moments);
   EXPECT_THROW (SGSoftModel::average ({}), ModelError);
 }
 

@@ -18,6 +18,17 @@ readString (torch::serialize::InputArchive& archive, const std::string& key)
   return v.toStringRef ();
 }
 
+/** Whether models of configurations \a a and \a b have the same tensors: they may differ in
+ * whether the odd local-frame moments are kept (LocalFrameOptions::odd_moments), which changes
+ * the inputs' values, not their number. */
+bool
+sameTensors (const ModelConfig& a, const ModelConfig& b)
+{
+  ModelConfig comparable = b;
+  comparable.inputs.local.odd_moments = a.inputs.local.odd_moments;
+  return modelConfigToJson (comparable) == modelConfigToJson (a);
+}
+
 } // namespace
 
 SGSoftModel::SGSoftModel (const ModelConfig& config, std::uint64_t seed)
@@ -91,9 +102,8 @@ SGSoftModel::average (const std::vector<ConstPtr>& models)
 {
   if (models.empty ())
     throw ModelError ("average: no models given");
-  const std::string config = modelConfigToJson (models.front ()->config ());
   for (const auto& m : models)
-    if (modelConfigToJson (m->config ()) != config)
+    if (!sameTensors (models.front ()->config (), m->config ()))
       throw ModelError ("average: the models have different configurations");
   auto out = std::make_shared<SGSoftModel> (models.front ()->config ());
   torch::NoGradGuard no_grad;
@@ -113,9 +123,7 @@ SGSoftModel::average (const std::vector<ConstPtr>& models)
 void
 SGSoftModel::copyParametersFrom (const SGSoftModel& other)
 {
-  ModelConfig comparable = other.config ();
-  comparable.inputs.local.odd_moments = config ().inputs.local.odd_moments;
-  if (modelConfigToJson (comparable) != modelConfigToJson (config ()))
+  if (!sameTensors (config (), other.config ()))
     throw ModelError ("copyParametersFrom: the models have different configurations");
   torch::NoGradGuard no_grad;
   const auto source = tensorsOf (other.impl_->network);

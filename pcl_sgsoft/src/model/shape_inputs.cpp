@@ -9,6 +9,7 @@
 #include <fstream>
 #include <algorithm>
 #include <vector>
+#include <string>
 #include <stdexcept>
 
 namespace pcl {
@@ -170,6 +171,21 @@ completeShapeInputs (const Surface& surface, const ShapeInputOptions& o, ShapeIn
   DescriptorMatrix all (in.features.rows (), in.features.cols () + orientation.cols ());
   all << in.features, orientation;
   in.features = std::move (all);
+}
+
+void
+mirrorShapeInputs (const ShapeInputOptions& o, ShapeInputs& in)
+{
+  if (in.features.cols () != inputChannels (o))
+    throw std::invalid_argument ("mirrorShapeInputs: the inputs have " + std::to_string (in.features.cols ()) +
+                                 " channels, the options give " + std::to_string (inputChannels (o)));
+  const int first = o.spectral.hks_scales + o.spectral.wks_energies;
+  if (o.local.odd_moments)
+    for (std::size_t r = 0; r < o.local.radii.size (); ++r)
+      for (int k : kLocalFrameOddMoments)
+        in.features.col (first + kLocalFrameValuesPerRadius * static_cast<int> (r) + k) *= -1.0f;
+  const int orientation = static_cast<int> (o.orientation.pairs.size ());
+  in.features.rightCols (orientation) *= -1.0f;
 }
 
 void

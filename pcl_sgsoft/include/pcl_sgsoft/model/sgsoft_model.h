@@ -50,8 +50,10 @@ public:
   save (const std::string& path) const;
 
   /** \brief The parameter-wise mean of \a models (checkpoint averaging: models from one run, or
-   * runs of one configuration, averaged into one). The configuration is the first model's.
-   * \throws ModelError when the list is empty or the configurations differ. */
+   * runs of one configuration, averaged into one). The configuration is the first model's; the
+   * others may differ from it only in whether the odd local-frame moments are kept (as for
+   * copyParametersFrom()).
+   * \throws ModelError when the list is empty or the configurations differ otherwise. */
   static Ptr
   average (const std::vector<ConstPtr>& models);
 

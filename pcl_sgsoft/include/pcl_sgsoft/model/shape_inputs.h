@@ -64,6 +64,13 @@ computeShapeInputs (const Surface& surface, const ShapeInputOptions& options = S
 void
 completeShapeInputs (const Surface& surface, const ShapeInputOptions& options, ShapeInputs& inputs);
 
+/** \brief Turns a shape's inputs into those of its mirror image: negates the channels a
+ * reflection negates (the odd local-frame moments, when kept, and the orientation channels).
+ * Everything else is intrinsic and the same for both. Vertex i stays vertex i, so a network
+ * that reads these inputs labels vertex i as the other side of the body. */
+void
+mirrorShapeInputs (const ShapeInputOptions& options, ShapeInputs& inputs);
+
 /** \brief Binary cache of ShapeInputs (per-shape preprocessing is the slow part of training). */
 void
 saveShapeInputs (const std::string& path, const ShapeInputs& inputs);

@@ -1,0 +1,67 @@
+#include <pcl_sgsoft/descriptors/local_frame_descriptors.h>
+#include <pcl_sgsoft/mesh/local_triangulation.h>
+#include <pcl_sgsoft/mesh/surface_properties.h>
+#include <pcl_sgsoft/registration/map_orientation.h>
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace pcl {
+namespace sgsoft {
+namespace {
+
+using Normals = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+
+/** Outward normals: from the winding of a mesh, propagated over the neighbour graph of a cloud. */
+Normals
+outwardNormals (const Surface& s)
+{
+  return s.isPointCloud () ? pointCloudNormals (s) : vertexNormals (s);
+}
+
+/** Sign of the triangle (a, b, c) of \a s seen along the summed normals of its corners. */
+double
+winding (const Surface& s, const Normals& normals, int a, int b, int c)
+{
+  const Eigen::Vector3d pa = s.vertices.row (a), pb = s.vertices.row (b), pc = s.vertices.row (c);
+  const Eigen::Vector3d n = normals.row (a) + normals.row (b) + normals.row (c);
+  return (pb - pa).cross (pc - pa).dot (n);
+}
+
+} // namespace
+
+MapOrientation
+mapOrientation (const Surface& source, const Surface& target, const std::vector<int>& map, int max_triangles)
+{
+  if (static_cast<int> (map.size ()) != source.numVertices ())
+    throw std::invalid_argument ("mapOrientation: the map has " + std::to_string (map.size ()) + " entries for " +
+                                 std::to_string (source.numVertices ()) + " source vertices");
+  for (int v : map)
+    if (v < 0 || v >= target.numVertices ())
+      throw std::invalid_argument ("mapOrientation: the map names target vertex " + std::to_string (v) + " of " +
+                                   std::to_string (target.numVertices ()));
+  // A cloud's umbrella triangles are wound either way; each is judged against its own winding.
+  const Surface triangles = source.isPointCloud () ? localTriangulation (source) : source;
+  const Normals source_normals = outwardNormals (source), target_normals = outwardNormals (target);
+  const int faces = triangles.numFaces ();
+  const int stride = max_triangles > 0 ? std::max (1, faces / max_triangles) : 1;
+  MapOrientation result;
+  for (int f = 0; f < faces; f += stride)
+  {
+    const int a = triangles.faces (f, 0), b = triangles.faces (f, 1), c = triangles.faces (f, 2);
+    const int ia = map[static_cast<std::size_t> (a)], ib = map[static_cast<std::size_t> (b)],
+              ic = map[static_cast<std::size_t> (c)];
+    if (ia == ib || ib == ic || ia == ic)
+      continue;
+    const double before = winding (source, source_normals, a, b, c);
+    const double after = winding (target, target_normals, ia, ib, ic);
+    if (before == 0.0 || after == 0.0)
+      continue;
+    ((before > 0) == (after > 0) ? result.kept : result.reversed) += 1;
+  }
+  return result;
+}
+
+} // namespace sgsoft
+} // namespace pcl
