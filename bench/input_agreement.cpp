@@ -1,11 +1,13 @@
-// input_agreement SRC TGT SRC.vts TGT.vts [--model FILE]: how well each network input channel
+// input_agreement SRC TGT SRC.vts TGT.vts [--model FILE] [--radii R,R,...]: how well each network input channel
 // agrees between two shapes at their ground-truth correspondences (Pearson correlation per
 // channel), and the Euclidean error (/ sqrt(area), x100) of nearest-neighbour maps built from
 // the spectral channels, the local-frame channels and the model's descriptors. A diagnostic for
 // discretisation robustness, and of the orientation channels (uncentred correlation and sign
 // agreement, since their sign is the point) (for example FAUST_r against FAUST_a). Last, the
 // model's map error with one group of input channels held constant, which shows what its
-// left-right decision rests on: run by hand.
+// left-right decision rests on: run by hand. --radii adds the correlation of the odd local-frame
+// moments at other radii than the model's (which scale carries left and right between two bodies).
+#include <pcl_sgsoft/descriptors/local_frame_descriptors.h>
 #include <pcl_sgsoft/descriptors/orientation_descriptors.h>
 #include <pcl_sgsoft/eval/benchmark_dataset.h>
 #include <pcl_sgsoft/eval/sgsoft_method.h>
@@ -16,6 +18,7 @@
 #include <cmath>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 
 using namespace pcl::sgsoft;
 
@@ -33,6 +36,22 @@ standardised (const DescriptorMatrix& f)
     out.col (c) = (f.col (c).array () - mean) / sd;
   }
   return out;
+}
+
+/** Pearson correlation of column \a c of \a fs and \a ft at the ground-truth points. */
+double
+correlationAtTruth (const DescriptorMatrix& fs, const DescriptorMatrix& ft, int c, const std::vector<int>& gs,
+                    const std::vector<int>& gt)
+{
+  Eigen::VectorXd a (gs.size ()), b (gs.size ());
+  for (std::size_t k = 0; k < gs.size (); ++k)
+  {
+    a[static_cast<Eigen::Index> (k)] = fs (gs[k], c);
+    b[static_cast<Eigen::Index> (k)] = ft (gt[k], c);
+  }
+  a.array () -= a.mean ();
+  b.array () -= b.mean ();
+  return a.dot (b) / (a.norm () * b.norm () + 1e-12);
 }
 
 double
@@ -57,14 +76,27 @@ main (int argc, char** argv)
 {
   if (argc < 5)
   {
-    std::cerr << "usage: input_agreement SRC TGT SRC.vts TGT.vts [--model FILE]\n";
+    std::cerr << "usage: input_agreement SRC TGT SRC.vts TGT.vts [--model FILE] [--radii R,R,...]\n";
     return 2;
   }
   std::string model_path = defaultModelPath ();
-  if (argc >= 7 && std::string (argv[5]) == "--model")
-    model_path = argv[6];
+  std::vector<double> extra_radii;
   try
   {
+    for (int i = 5; i < argc; i += 2)
+    {
+      const std::string a = argv[i];
+      if (i + 1 >= argc || (a != "--model" && a != "--radii"))
+        throw std::invalid_argument ("unknown or incomplete argument " + a);
+      if (a == "--model")
+        model_path = argv[i + 1];
+      else
+      {
+        std::stringstream list (argv[i + 1]);
+        for (std::string r; std::getline (list, r, ',');)
+          extra_radii.push_back (std::stod (r));
+      }
+    }
     const auto model = SGSoftModel::load (model_path);
     const Surface src = loadSurface (argv[1]), tgt = loadSurface (argv[2]);
     const auto gs = readVts (argv[3]), gt = readVts (argv[4]);
@@ -73,17 +105,27 @@ main (int argc, char** argv)
     const int spectral = options.spectral.hks_scales + options.spectral.wks_energies;
     std::cout << std::fixed << std::setprecision (3) << "channel correlation at ground truth:\n";
     for (int c = 0; c < si.features.cols (); ++c)
+      std::cout << (c < spectral ? "  spectral " : "  local ") << c << ": "
+                << correlationAtTruth (si.features, ti.features, c, gs, gt) << "\n";
+    if (!extra_radii.empty ())
     {
-      Eigen::VectorXd a (gs.size ()), b (gs.size ());
-      for (std::size_t k = 0; k < gs.size (); ++k)
+      LocalFrameOptions at = options.local;
+      at.radii = extra_radii;
+      Surface s_unit = src, t_unit = tgt; // the radii are in units of sqrt(area)
+      normalizeToUnitArea (s_unit);
+      normalizeToUnitArea (t_unit);
+      const DescriptorMatrix ls = localFrameDescriptors (s_unit, at), lt = localFrameDescriptors (t_unit, at);
+      std::cout << "odd local-frame moments (positions";
+      for (int k : kLocalFrameOddMoments)
+        std::cout << " " << k;
+      std::cout << ") at other radii, correlation at ground truth:\n";
+      for (std::size_t r = 0; r < extra_radii.size (); ++r)
       {
-        a[static_cast<Eigen::Index> (k)] = si.features (gs[k], c);
-        b[static_cast<Eigen::Index> (k)] = ti.features (gt[k], c);
+        std::cout << "  radius " << extra_radii[r] << ":";
+        for (int k : kLocalFrameOddMoments)
+          std::cout << " " << correlationAtTruth (ls, lt, kLocalFrameValuesPerRadius * static_cast<int> (r) + k, gs, gt);
+        std::cout << "\n";
       }
-      a.array () -= a.mean ();
-      b.array () -= b.mean ();
-      const double r = a.dot (b) / (a.norm () * b.norm () + 1e-12);
-      std::cout << (c < spectral ? "  spectral " : "  local ") << c << ": " << r << "\n";
     }
     // The handedness channels (defaultOrientationPairs), whether or not the model uses them.
     const auto pairs = defaultOrientationPairs (options.spectral.hks_scales, options.spectral.wks_energies);

@@ -56,6 +56,18 @@ inputChannels (const ShapeInputOptions& o)
 
 namespace {
 
+/** Input columns of the local-frame moments a reflection negates, at every radius. */
+std::vector<int>
+oddMomentColumns (const ShapeInputOptions& o)
+{
+  const int first = o.spectral.hks_scales + o.spectral.wks_energies;
+  std::vector<int> columns;
+  for (std::size_t r = 0; r < o.local.radii.size (); ++r)
+    for (int k : kLocalFrameOddMoments)
+      columns.push_back (first + kLocalFrameValuesPerRadius * static_cast<int> (r) + k);
+  return columns;
+}
+
 /** The inputs of a surface every vertex of which lies on a face (or of a cloud). */
 ShapeInputs
 inputsOfReferencedVertices (const Surface& surface, const ShapeInputOptions& o, ShapeInputTimings* timings)
@@ -158,12 +170,8 @@ void
 completeShapeInputs (const Surface& surface, const ShapeInputOptions& o, ShapeInputs& in)
 {
   if (!o.local.odd_moments)
-  {
-    const int first = o.spectral.hks_scales + o.spectral.wks_energies;
-    for (std::size_t r = 0; r < o.local.radii.size (); ++r)
-      for (int k : kLocalFrameOddMoments)
-        in.features.col (first + kLocalFrameValuesPerRadius * static_cast<int> (r) + k).setZero ();
-  }
+    for (int c : oddMomentColumns (o))
+      in.features.col (c).setZero ();
   if (o.orientation.pairs.empty ())
     return;
   const int spectral = o.spectral.hks_scales + o.spectral.wks_energies;
@@ -179,11 +187,9 @@ mirrorShapeInputs (const ShapeInputOptions& o, ShapeInputs& in)
   if (in.features.cols () != inputChannels (o))
     throw std::invalid_argument ("mirrorShapeInputs: the inputs have " + std::to_string (in.features.cols ()) +
                                  " channels, the options give " + std::to_string (inputChannels (o)));
-  const int first = o.spectral.hks_scales + o.spectral.wks_energies;
   if (o.local.odd_moments)
-    for (std::size_t r = 0; r < o.local.radii.size (); ++r)
-      for (int k : kLocalFrameOddMoments)
-        in.features.col (first + kLocalFrameValuesPerRadius * static_cast<int> (r) + k) *= -1.0f;
+    for (int c : oddMomentColumns (o))
+      in.features.col (c) *= -1.0f;
   const int orientation = static_cast<int> (o.orientation.pairs.size ());
   in.features.rightCols (orientation) *= -1.0f;
 }

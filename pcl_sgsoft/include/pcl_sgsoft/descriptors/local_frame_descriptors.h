@@ -22,9 +22,9 @@ struct LocalFrameOptions
   /** false: the moments odd in the frame's third axis (the ones a reflection negates, see
    * kLocalFrameOddMoments) are set to zero by the network's input pipeline, so that the
    * inputs tell left from right only through the orientation channels, which are smooth.
-   * The shipped zero-shot model's left-right decision rests on these moments, and it mirrors
-   * some real bodies as a whole; a model trained without them has to use the orientation
-   * channels (measured, with the trade-off: docs/BENCHMARKS.md). */
+   * The shipped zero-shot model's left-right decision rests on these moments, and on some real
+   * bodies it matches the arms and shoulders to the other side; a model trained without them
+   * has to use the orientation channels (measured, with the trade-off: docs/BENCHMARKS.md). */
   bool odd_moments = true;
 };
 
