@@ -18,6 +18,7 @@
 
 #include <pcl/console/print.h>
 
+#include <algorithm>
 #include <array>
 #include <filesystem>
 #include <iomanip>
