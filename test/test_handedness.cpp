@@ -55,15 +55,6 @@ TEST (MapOrientation, RotationsKeepOrientationAndReflectionsReverseIt)
   }
 }
 
-TEST (MapOrientation, JudgesAboutTheTrianglesAskedFor)
-{
-  const Surface s = sgsoft_test::makeSphere (800);
-  const MapOrientation some = mapOrientation (s, s, nearestVertexMap (s, kReflectX), 200);
-  EXPECT_GE (some.kept + some.reversed, 150);
-  EXPECT_LE (some.kept + some.reversed, 400);
-  EXPECT_LT (some.score (), -0.8);
-}
-
 TEST (MapOrientation, RefusesAMapOfTheWrongSizeOrRange)
 {
   const Surface s = sgsoft_test::makeSphere (100);

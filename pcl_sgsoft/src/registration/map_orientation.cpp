@@ -3,7 +3,6 @@
 #include <pcl_sgsoft/mesh/surface_properties.h>
 #include <pcl_sgsoft/registration/map_orientation.h>
 
-#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -32,7 +31,7 @@ winding (const Surface& s, const Normals& normals, int a, int b, int c)
 } // namespace
 
 MapOrientation
-mapOrientation (const Surface& source, const Surface& target, const std::vector<int>& map, int max_triangles)
+mapOrientation (const Surface& source, const Surface& target, const std::vector<int>& map)
 {
   if (static_cast<int> (map.size ()) != source.numVertices ())
     throw std::invalid_argument ("mapOrientation: the map has " + std::to_string (map.size ()) + " entries for " +
@@ -45,9 +44,8 @@ mapOrientation (const Surface& source, const Surface& target, const std::vector<
   const Surface triangles = source.isPointCloud () ? localTriangulation (source) : source;
   const Normals source_normals = outwardNormals (source), target_normals = outwardNormals (target);
   const int faces = triangles.numFaces ();
-  const int stride = max_triangles > 0 ? std::max (1, faces / max_triangles) : 1;
   MapOrientation result;
-  for (int f = 0; f < faces; f += stride)
+  for (int f = 0; f < faces; ++f)
   {
     const int a = triangles.faces (f, 0), b = triangles.faces (f, 1), c = triangles.faces (f, 2);
     const int ia = map[static_cast<std::size_t> (a)], ib = map[static_cast<std::size_t> (b)],

@@ -30,11 +30,10 @@ struct MapOrientation
  * triangle (a, b, c) goes to (map[a], map[b], map[c]) on the target, and its winding there, against
  * the target's outward normals (vertex normals of a mesh, propagated normals of a cloud), is
  * compared with its winding on the source. Triangles whose corners meet on the target are skipped.
- * \param max_triangles judge about this many triangles, evenly spread (0 = all)
  * \throws std::invalid_argument when \a map has not one entry per source vertex or names a
  *         vertex the target does not have */
 MapOrientation
-mapOrientation (const Surface& source, const Surface& target, const std::vector<int>& map, int max_triangles = 0);
+mapOrientation (const Surface& source, const Surface& target, const std::vector<int>& map);
 
 } // namespace sgsoft
 } // namespace pcl
