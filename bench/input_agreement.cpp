@@ -154,6 +154,64 @@ main (int argc, char** argv)
       const float mean = r.mean ();
       return std::make_pair (mean, std::sqrt ((r.array () - mean).square ().mean ()));
     };
+    // The centre directions' means (whether or not the model uses them), spread to the vertices as
+    // the network spreads tokens: uncentred correlation at ground truth, since the sines' sign
+    // is the point.
+    {
+      ShapeInputOptions with = options;
+      with.centre_directions = true;
+      ShapeInputs sd = si, td = ti;
+      completeShapeInputs (src, with, sd);
+      completeShapeInputs (tgt, with, td);
+      auto perVertex = [] (const ShapeInputs& in) {
+        const auto& u = in.ungroup;
+        DescriptorMatrix v = DescriptorMatrix::Zero (u.centres.rows (), in.centre_directions.means.cols ());
+        for (Eigen::Index i = 0; i < u.centres.rows (); ++i)
+          for (Eigen::Index k = 0; k < u.centres.cols (); ++k)
+            v.row (i) += u.weights (i, k) * in.centre_directions.means.row (u.centres (i, k));
+        return v;
+      };
+      const DescriptorMatrix ms = perVertex (sd), mt = perVertex (td);
+      std::cout << "centre-direction means (cosine, sine per scale), uncentred correlation at ground truth:";
+      for (int c = 0; c < ms.cols (); ++c)
+      {
+        double sum = 0, norm_s = 0, norm_t = 0;
+        for (std::size_t k = 0; k < gs.size (); ++k)
+        {
+          sum += ms (gs[k], c) * mt (gt[k], c);
+          norm_s += ms (gs[k], c) * ms (gs[k], c);
+          norm_t += mt (gt[k], c) * mt (gt[k], c);
+        }
+        std::cout << " " << sum / std::sqrt (norm_s * norm_t + 1e-12);
+      }
+      std::cout << "\n";
+      // The pairs themselves: each source centre's ground-truth image, and the target centre
+      // nearest it; the sines of the pairs of centres matched so.
+      std::vector<int> image (static_cast<std::size_t> (src.numVertices ()), -1);
+      for (std::size_t k = 0; k < gs.size (); ++k)
+        image[static_cast<std::size_t> (gs[k])] = gt[k];
+      std::vector<int> matched;
+      for (int c : sd.centres)
+      {
+        const int v = image[static_cast<std::size_t> (c)];
+        matched.push_back (v < 0 ? -1 : td.ungroup.centres (v, 0));
+      }
+      double sum = 0, norm_s = 0, norm_t = 0, agree = 0, counted = 0;
+      for (std::size_t a = 0; a < matched.size (); ++a)
+        for (std::size_t b = 0; b < matched.size (); ++b)
+          if (a != b && matched[a] >= 0 && matched[b] >= 0 && matched[a] != matched[b])
+          {
+            const double x = sd.centre_directions.sine (static_cast<Eigen::Index> (a), static_cast<Eigen::Index> (b));
+            const double y = td.centre_directions.sine (matched[a], matched[b]);
+            sum += x * y;
+            norm_s += x * x;
+            norm_t += y * y;
+            agree += (x * y > 0) ? 1 : 0;
+            counted += 1;
+          }
+      std::cout << "centre-direction sines of matched pairs of centres: uncentred correlation "
+                << sum / std::sqrt (norm_s * norm_t + 1e-12) << ", same sign " << agree / std::max (counted, 1.0) << "\n";
+    }
     const auto rs = patchRadius (si), rt = patchRadius (ti);
     std::cout << "patch radius (farthest member, units of sqrt(area)), mean / sd: source " << rs.first << " / "
               << rs.second << ", target " << rt.first << " / " << rt.second << "\n";

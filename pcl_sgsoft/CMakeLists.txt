@@ -14,6 +14,7 @@ add_library(pcl_sgsoft SHARED
   src/geodesics/graph_geodesics.cpp
   src/geodesics/farthest_point_sampling.cpp
   src/geodesics/grouping.cpp
+  src/geodesics/centre_directions.cpp
   src/registration/descriptor_matching.cpp
   src/registration/map_orientation.cpp
   src/registration/sgsoft_registration.cpp

@@ -241,3 +241,34 @@ TEST (ShapeInputs, IsolatedVerticesTakeTheirNearestMeshVertexInputs)
   EXPECT_EQ (b.groups, a.groups);
   EXPECT_EQ (b.ungroup.centres.row (s.numVertices ()), a.ungroup.centres.row (17));
 }
+
+TEST (SGSoftModel, AModelGainingCentreDirectionsFirstComputesWhatItContinues)
+{
+  // The centre-direction modules start with zero output, so a continuation that adds them
+  // begins where its source ended; the reverse (dropping them) is refused.
+  const ModelConfig without = smallConfig ();
+  ModelConfig with = without;
+  with.inputs.centre_directions = true;
+  EXPECT_TRUE (modelConfigFromJson (modelConfigToJson (with)).inputs.centre_directions);
+  EXPECT_FALSE (modelConfigFromJson ("{}").inputs.centre_directions) << "older model files have none";
+  const SGSoftModel source (without, 3);
+  SGSoftModel target (with, 4);
+  EXPECT_GT (target.parameterCount (), source.parameterCount ());
+  target.copyParametersFrom (source);
+  const Surface s = sgsoft_test::makeBumpyShape (800);
+  const ShapeInputs in = computeShapeInputs (s, with.inputs);
+  ASSERT_EQ (in.centre_directions.sine.rows (), static_cast<Eigen::Index> (in.centres.size ()));
+  EXPECT_LT (sgsoft_test::relativeDifference (target.describe (in), source.describe (in)), 1e-6);
+  SGSoftModel back (without, 5);
+  EXPECT_THROW (back.copyParametersFrom (target), ModelError);
+  // Inputs computed without the directions are refused by a model that reads them.
+  try
+  {
+    target.describe (computeShapeInputs (s, without.inputs));
+    ADD_FAILURE () << "inputs without centre directions were accepted";
+  }
+  catch (const ModelError& e)
+  {
+    EXPECT_NE (std::string (e.what ()).find ("centre directions"), std::string::npos) << e.what ();
+  }
+}

@@ -255,3 +255,57 @@ TEST (Training, ScheduleAndSnapshotFieldsAreChecked)
   sgsoft_test::writeText (dir + "/self.json", base + R"("init_model": "m.sgsoft"})");
   EXPECT_THROW (loadTrainConfig (dir + "/self.json"), std::runtime_error);
 }
+
+TEST (Training, AContinuationMayGainCentreDirectionsAndHoldOddMomentsBack)
+{
+  const auto first = smokeConfig (workDirectory () + "/i");
+  trainModel (first, true);
+  const auto start = SGSoftModel::load (first.output);
+
+  // With no steps, the model that gains the centre directions computes what its start does.
+  auto still = smokeConfig (workDirectory () + "/j");
+  still.init_model = first.output;
+  still.model.inputs.centre_directions = true;
+  still.steps = 0;
+  trainModel (still, true);
+  const Surface shape = sgsoft_test::makeBumpyShape (500);
+  const auto gained = SGSoftModel::load (still.output);
+  ASSERT_TRUE (gained->config ().inputs.centre_directions);
+  EXPECT_LT (sgsoft_test::relativeDifference (gained->describe (computeShapeInputs (shape, gained->config ().inputs)),
+                                              start->describe (computeShapeInputs (shape, start->config ().inputs))),
+             1e-6);
+
+  // Training on, with the odd moments held back on half the steps, moves it and stays finite.
+  auto more = still;
+  more.output = workDirectory () + "/k/model.sgsoft";
+  more.checkpoint_dir = workDirectory () + "/k/checkpoints";
+  more.steps = 20;
+  more.odd_moment_dropout = 0.5;
+  const TrainResult r = trainModel (more, true);
+  EXPECT_TRUE (std::isfinite (r.last_loss));
+  const auto trained = SGSoftModel::load (more.output);
+  EXPECT_GT (sgsoft_test::relativeDifference (trained->describe (computeShapeInputs (shape, trained->config ().inputs)),
+                                              gained->describe (computeShapeInputs (shape, gained->config ().inputs))),
+             1e-4);
+}
+
+TEST (Training, OddMomentDropoutIsChecked)
+{
+  const std::string dir = sgsoft_test::freshDirectory ("dropout_config");
+  const std::string base = R"({"output": "m.sgsoft", "checkpoint_dir": "c", "data": {"dataset": "d", "template": "t", "train": ["a"]}, )";
+  sgsoft_test::writeText (dir + "/ok.json", base + R"("odd_moment_dropout": 0.25})");
+  EXPECT_EQ (loadTrainConfig (dir + "/ok.json").odd_moment_dropout, 0.25);
+  sgsoft_test::writeText (dir + "/range.json", base + R"("odd_moment_dropout": 1.5})");
+  EXPECT_THROW (loadTrainConfig (dir + "/range.json"), std::runtime_error);
+  sgsoft_test::writeText (dir + "/blind.json",
+                          base + R"("odd_moment_dropout": 0.5, "model": {"inputs": {"local_odd_moments": false, "orientation_pairs": "default"}}})");
+  try
+  {
+    loadTrainConfig (dir + "/blind.json");
+    FAIL () << "dropout of moments the model does not read must be refused";
+  }
+  catch (const std::exception& e)
+  {
+    EXPECT_NE (std::string (e.what ()).find ("odd_moment_dropout"), std::string::npos) << e.what ();
+  }
+}

@@ -28,7 +28,8 @@ modelConfigToJson (const ModelConfig& c)
         {"local_radii", in.local.radii},
         {"local_area_weighted", in.local.area_weighted},
         {"local_odd_moments", in.local.odd_moments},
-        {"orientation_pairs", in.orientation.pairs}}},
+        {"orientation_pairs", in.orientation.pairs},
+        {"centre_directions", in.centre_directions}}},
       {"vertex_width", c.vertex_width},
       {"token_width", c.token_width},
       {"layers", c.layers},
@@ -79,6 +80,7 @@ modelConfigFromJson (const std::string& text)
       get (in, "local_radii", c.inputs.local.radii);
       get (in, "local_area_weighted", c.inputs.local.area_weighted);
       get (in, "local_odd_moments", c.inputs.local.odd_moments);
+      get (in, "centre_directions", c.inputs.centre_directions);
       // A list of [f, g] spectral-channel pairs, or "default" (defaultOrientationPairs); absent:
       // none, as in models saved before these channels existed.
       if (in.contains ("orientation_pairs") && in["orientation_pairs"].is_string ())

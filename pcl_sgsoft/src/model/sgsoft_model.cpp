@@ -29,6 +29,26 @@ sameTensors (const ModelConfig& a, const ModelConfig& b)
   return modelConfigToJson (comparable) == modelConfigToJson (a);
 }
 
+/** Whether a model of configuration \a target can continue one of \a source: the same tensors,
+ * or those and the centre-direction modules, which \a target adds (they start at zero output). */
+bool
+canContinue (const ModelConfig& target, const ModelConfig& source)
+{
+  ModelConfig comparable = source;
+  if (target.inputs.centre_directions)
+    comparable.inputs.centre_directions = true;
+  return sameTensors (target, comparable);
+}
+
+bool
+isCentreDirectionTensor (const std::string& name)
+{
+  for (const char* prefix : kCentreDirectionModules)
+    if (name.rfind (prefix, 0) == 0)
+      return true;
+  return false;
+}
+
 } // namespace
 
 SGSoftModel::SGSoftModel (const ModelConfig& config, std::uint64_t seed)
@@ -123,12 +143,15 @@ SGSoftModel::average (const std::vector<ConstPtr>& models)
 void
 SGSoftModel::copyParametersFrom (const SGSoftModel& other)
 {
-  if (!sameTensors (config (), other.config ()))
+  if (!canContinue (config (), other.config ()))
     throw ModelError ("copyParametersFrom: the models have different configurations");
   torch::NoGradGuard no_grad;
   const auto source = tensorsOf (other.impl_->network);
   for (auto& item : tensorsOf (impl_->network))
-    item.value ().copy_ (source[item.key ()]);
+    if (const auto* from = source.find (item.key ()))
+      item.value ().copy_ (*from);
+    else if (!isCentreDirectionTensor (item.key ()))
+      throw ModelError ("copyParametersFrom: the source model has no tensor " + item.key ());
 }
 
 SGSoftModel::Ptr
@@ -198,6 +221,11 @@ SGSoftModel::describe (const ShapeInputs& inputs) const
   if (inputs.features.cols () != expected)
     throw ModelError ("shape inputs have " + std::to_string (inputs.features.cols ()) + " channels, the model expects " +
                       std::to_string (expected));
+  const auto g = static_cast<Eigen::Index> (inputs.centres.size ());
+  if (impl_->config.inputs.centre_directions &&
+      (inputs.centre_directions.sine.rows () != g || inputs.centre_directions.sine.cols () != g))
+    throw ModelError ("the model reads centre directions and the shape inputs have none for their " + std::to_string (g) +
+                      " centres (compute them with the model's input options)");
   torch::NoGradGuard no_grad;
   const auto out = impl_->network->forward (toTensors (inputs));
   const auto d = out.descriptors.contiguous ();

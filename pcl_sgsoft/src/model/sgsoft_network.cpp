@@ -1,5 +1,7 @@
 #include "sgsoft_network.h"
 
+#include <iterator>
+
 namespace pcl {
 namespace sgsoft {
 namespace {
@@ -20,7 +22,19 @@ longTensor (const M& m)
       .to (torch::kLong);
 }
 
+torch::nn::Sequential
+zeroOutputMlp (int in, int hidden, int out)
+{
+  torch::nn::Linear last (hidden, out);
+  torch::NoGradGuard no_grad;
+  last->weight.zero_ ();
+  last->bias.zero_ ();
+  return torch::nn::Sequential (torch::nn::Linear (in, hidden), torch::nn::GELU (), last);
+}
+
 } // namespace
+
+const char* const kCentreDirectionModules[2] = {"direction_bias_mlp.", "direction_token_mlp."};
 
 InputTensors
 toTensors (const ShapeInputs& in)
@@ -33,6 +47,11 @@ toTensors (const ShapeInputs& in)
   t.ungroup_centres = longTensor (in.ungroup.centres);
   t.ungroup_weights = floatTensor (in.ungroup.weights);
   t.centre_distances = floatTensor (in.centre_distances);
+  if (in.centre_directions.cosine.size () > 0)
+  {
+    t.centre_directions = torch::stack ({floatTensor (in.centre_directions.cosine), floatTensor (in.centre_directions.sine)}, 2);
+    t.direction_means = floatTensor (in.centre_directions.means);
+  }
   return t;
 }
 
@@ -83,6 +102,12 @@ SGSoftNetworkImpl::SGSoftNetworkImpl (const ModelConfig& c) : config (c)
   head1 = register_module ("head1", torch::nn::Linear (w + vw, w));
   head2 = register_module ("head2", torch::nn::Linear (w, c.descriptor_dim));
   part_head = register_module ("part_head", torch::nn::Linear (w, c.parts));
+  if (c.inputs.centre_directions)
+  {
+    direction_bias_mlp = register_module ("direction_bias_mlp", zeroOutputMlp (3, 16, c.heads));
+    direction_token_mlp =
+        register_module ("direction_token_mlp", zeroOutputMlp (2 * static_cast<int> (std::size (kCentreDirectionScales)), w, w));
+  }
 }
 
 NetworkOutput
@@ -116,6 +141,17 @@ SGSoftNetworkImpl::forward (const InputTensors& in)
     const auto pick = torch::linspace (0, g - 1, config.distance_quantiles).round ().to (torch::kLong);
     tokens = tokens + geodesic_mlp->forward (sorted.index_select (1, pick));
     bias = -torch::nn::functional::softplus (distance_slope).view ({-1, 1, 1}) * in.centre_distances.unsqueeze (0) * 10.0;
+  }
+
+  // Centre directions: where the others lie, with its sense of rotation (left from right).
+  if (config.inputs.centre_directions)
+  {
+    if (!in.centre_directions.defined ())
+      throw std::invalid_argument ("the model needs centre directions and the inputs have none");
+    const auto pair = torch::cat ({in.centre_directions, in.centre_distances.unsqueeze (2)}, 2); // G x G x 3
+    const auto direction_bias = direction_bias_mlp->forward (pair).permute ({2, 0, 1});         // H x G x G
+    bias = bias.defined () ? bias + direction_bias : direction_bias;
+    tokens = tokens + direction_token_mlp->forward (in.direction_means);
   }
 
   // Transformer fusion with hierarchical aggregation of every layer's output.

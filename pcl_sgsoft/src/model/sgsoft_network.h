@@ -18,6 +18,8 @@ struct InputTensors
   torch::Tensor ungroup_centres;  // N x k long
   torch::Tensor ungroup_weights;  // N x k float
   torch::Tensor centre_distances; // G x G float
+  torch::Tensor centre_directions; // G x G x 2 float (cosine, sine); undefined unless the inputs have them
+  torch::Tensor direction_means;   // G x 2S float (CentreDirections::means); likewise
 };
 
 InputTensors
@@ -56,8 +58,15 @@ struct SGSoftNetworkImpl : torch::nn::Module
   std::vector<torch::nn::LayerNorm> layer_norms;
   torch::Tensor aggregation_logits;       // L: hierarchical aggregation weights (softmax)
   torch::nn::Linear head1{nullptr}, head2{nullptr}, part_head{nullptr};
+  // Centre directions (inputs.centre_directions): a per-head attention bias from each pair's
+  // (cosine, sine, distance), and a token term from their distance-weighted means (CentreDirections::means).
+  // Their last layers start at zero, so that a model that gains them computes what it did.
+  torch::nn::Sequential direction_bias_mlp{nullptr}, direction_token_mlp{nullptr};
 };
 TORCH_MODULE (SGSoftNetwork);
+
+/** Names of the parameters that only models with centre directions have (prefixes). */
+extern const char* const kCentreDirectionModules[2];
 
 } // namespace sgsoft
 } // namespace pcl

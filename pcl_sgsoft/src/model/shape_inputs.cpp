@@ -54,9 +54,6 @@ inputChannels (const ShapeInputOptions& o)
          static_cast<int> (o.orientation.pairs.size ());
 }
 
-namespace {
-
-/** Input columns of the local-frame moments a reflection negates, at every radius. */
 std::vector<int>
 oddMomentColumns (const ShapeInputOptions& o)
 {
@@ -67,6 +64,8 @@ oddMomentColumns (const ShapeInputOptions& o)
       columns.push_back (first + kLocalFrameValuesPerRadius * static_cast<int> (r) + k);
   return columns;
 }
+
+namespace {
 
 /** The inputs of a surface every vertex of which lies on a face (or of a cloud). */
 ShapeInputs
@@ -163,6 +162,7 @@ computeShapeInputs (const Surface& surface, const ShapeInputOptions& o, ShapeInp
     in.groups.data ()[k] = referenced[static_cast<std::size_t> (in.groups.data ()[k])];
   in.group_distances = part.group_distances;
   in.centre_distances = part.centre_distances;
+  in.centre_directions = part.centre_directions;
   return in;
 }
 
@@ -172,6 +172,8 @@ completeShapeInputs (const Surface& surface, const ShapeInputOptions& o, ShapeIn
   if (!o.local.odd_moments)
     for (int c : oddMomentColumns (o))
       in.features.col (c).setZero ();
+  if (o.centre_directions)
+    in.centre_directions = centreDirections (surface, in.centres, in.centre_distances);
   if (o.orientation.pairs.empty ())
     return;
   const int spectral = o.spectral.hks_scales + o.spectral.wks_energies;
@@ -192,6 +194,7 @@ mirrorShapeInputs (const ShapeInputOptions& o, ShapeInputs& in)
       in.features.col (c) *= -1.0f;
   const int orientation = static_cast<int> (o.orientation.pairs.size ());
   in.features.rightCols (orientation) *= -1.0f;
+  in.centre_directions.mirror ();
 }
 
 void

@@ -42,11 +42,13 @@ cachedShapeInputs (const std::string& mesh_path, const Surface& surface, const S
 {
   if (cache_dir.empty ())
     return computeShapeInputs (surface, o);
-  // The cache holds inputs before completeShapeInputs() (orientation channels, milliseconds to
-  // add; odd local moments kept), so caches made before those options existed stay valid.
+  // The cache holds inputs before completeShapeInputs() (orientation channels and centre
+  // directions, milliseconds to add; odd local moments kept), so caches made before those
+  // options existed stay valid.
   ShapeInputOptions stored = o;
   stored.orientation.pairs.clear ();
   stored.local.odd_moments = true;
+  stored.centre_directions = false;
   ShapeInputs in = cachedStoredInputs (mesh_path, surface, stored, cache_dir);
   completeShapeInputs (surface, o, in);
   return in;

@@ -308,6 +308,10 @@ trainModel (const TrainConfig& c, bool restart)
     model.save ((fs::path (c.checkpoint_dir) / "latest.sgsoft").string ());
   };
 
+  const auto odd_columns = [&] {
+    const auto columns = oddMomentColumns (c.model.inputs);
+    return torch::tensor (std::vector<int64_t> (columns.begin (), columns.end ()), torch::kLong);
+  }();
   TrainResult result;
   double window_loss = 0, window_soft = 0, window_part = 0, window_sym = 0;
   int window = 0;
@@ -340,7 +344,14 @@ trainModel (const TrainConfig& c, bool restart)
     for (auto& g : optimizer.param_groups ())
       static_cast<torch::optim::AdamWOptions&> (g.options ()).lr (learningRate (c, step));
     optimizer.zero_grad ();
-    const auto out_s = net->forward (train_t[s]);
+    InputTensors shape_in = train_t[s];
+    if (c.odd_moment_dropout > 0.0 && std::uniform_real_distribution<double> (0.0, 1.0) (rng) < c.odd_moment_dropout)
+    {
+      shape_in.features = shape_in.features.clone ();
+      shape_in.features.index_copy_ (1, odd_columns, net->input_mean.index_select (0, odd_columns).expand (
+                                                         {shape_in.features.size (0), odd_columns.size (0)}));
+    }
+    const auto out_s = net->forward (shape_in);
     const auto out_t = net->forward (tmpl_t);
     const auto l = losses (c, out_s, out_t, tt, anchored, h, blendWeight (c, step));
     l.total.backward ();

@@ -60,7 +60,9 @@ public:
   /** \brief Overwrites this model's parameters and input standardisation with \a other's
    * (to continue training from a model file). The configurations may differ in whether the
    * odd local-frame moments are kept (LocalFrameOptions::odd_moments), since that changes no
-   * tensor: a continuation can learn to do without them.
+   * tensor: a continuation can learn to do without them. This model may also add the centre
+   * directions (ShapeInputOptions::centre_directions) to \a other's configuration: their modules
+   * keep their initial values, whose output is zero, so the copy first computes what \a other does.
    * \throws ModelError when the configurations differ otherwise. */
   void
   copyParametersFrom (const SGSoftModel& other);

@@ -7,10 +7,12 @@
 #include <pcl_sgsoft/descriptors/local_frame_descriptors.h>
 #include <pcl_sgsoft/descriptors/orientation_descriptors.h>
 #include <pcl_sgsoft/descriptors/spectral_descriptors.h>
+#include <pcl_sgsoft/geodesics/centre_directions.h>
 #include <pcl_sgsoft/geodesics/grouping.h>
 #include <pcl_sgsoft/mesh/surface.h>
 
 #include <string>
+#include <vector>
 
 namespace pcl {
 namespace sgsoft {
@@ -27,6 +29,9 @@ struct ShapeInputOptions
   SpectralOptions spectral;
   LocalFrameOptions local;
   OrientationOptions orientation; ///< handedness channels; none unless the model asks for them
+  /** Oriented directions between the centres (centreDirections()), for the network's attention;
+   * false in models trained before they existed. */
+  bool centre_directions = false;
 };
 
 /** \brief Number of per-vertex input channels for \a options. */
@@ -42,6 +47,7 @@ struct ShapeInputs
   WeightMatrix group_distances;    ///< G x M distance of each member to its centre
   UngroupingWeights ungroup;       ///< N x k centres and weights
   DistanceMatrix centre_distances; ///< G x G
+  CentreDirections centre_directions; ///< G x G each when the options ask for them, else empty
   int numVertices () const { return static_cast<int> (features.rows ()); }
 };
 
@@ -51,6 +57,10 @@ struct ShapeInputTimings
   double geodesics = 0, spectral = 0, local = 0;
 };
 
+/** \brief Input columns of the local-frame moments a reflection negates, at every radius. */
+std::vector<int>
+oddMomentColumns (const ShapeInputOptions& options);
+
 /** \brief Computes the inputs of a validated surface (mesh: heat method; cloud: graph geodesics).
  * Invariant to rotation, translation and uniform scale of the surface. */
 ShapeInputs
@@ -58,20 +68,22 @@ computeShapeInputs (const Surface& surface, const ShapeInputOptions& options = S
                     ShapeInputTimings* timings = nullptr);
 
 /** \brief The last, cheap step of computeShapeInputs(), for inputs computed without it: appends
- * the orientation channels of \a options and zeroes the odd local-frame moments when
- * \a options leaves them out. The input cache stores inputs before this step (so caches stay
+ * the orientation channels of \a options, zeroes the odd local-frame moments when \a options
+ * leaves them out, and adds the centre directions when it asks for them. The input cache stores inputs before this step (so caches stay
  * valid across these options) and applies it on load. */
 void
 completeShapeInputs (const Surface& surface, const ShapeInputOptions& options, ShapeInputs& inputs);
 
 /** \brief Turns a shape's inputs into those of its mirror image: negates the channels a
- * reflection negates (the odd local-frame moments, when kept, and the orientation channels).
+ * reflection negates (the odd local-frame moments, when kept, the orientation channels and the
+ * sines of the centre directions).
  * Everything else is intrinsic and the same for both. Vertex i stays vertex i, so a network
  * that reads these inputs labels vertex i as the other side of the body. */
 void
 mirrorShapeInputs (const ShapeInputOptions& options, ShapeInputs& inputs);
 
-/** \brief Binary cache of ShapeInputs (per-shape preprocessing is the slow part of training). */
+/** \brief Binary cache of ShapeInputs (per-shape preprocessing is the slow part of training).
+ * It holds inputs before completeShapeInputs(): the centre directions are not stored. */
 void
 saveShapeInputs (const std::string& path, const ShapeInputs& inputs);
 ShapeInputs
