@@ -263,6 +263,25 @@ main (int argc, char** argv)
       std::cout << "  model descriptors without " << name << ": "
                 << mapError (model->describe (s2), model->describe (t2), DescriptorMetric::Cosine, tgt, gs, gt) << "\n";
     }
+    // A model that reads centre directions: without them (all zero, as where the reference
+    // direction is unreliable), and with only their sines negated (their left-right reading
+    // reversed, all else kept).
+    if (options.centre_directions)
+    {
+      ShapeInputs s2 = si, t2 = ti, s3 = si, t3 = ti;
+      for (ShapeInputs* in : {&s2, &t2})
+      {
+        in->centre_directions.cosine.setZero ();
+        in->centre_directions.sine.setZero ();
+        in->centre_directions.means.setZero ();
+      }
+      for (ShapeInputs* in : {&s3, &t3})
+        in->centre_directions.mirror ();
+      std::cout << "  model descriptors without the centre directions: "
+                << mapError (model->describe (s2), model->describe (t2), DescriptorMetric::Cosine, tgt, gs, gt) << "\n"
+                << "  model descriptors with the centre-direction sines negated: "
+                << mapError (model->describe (s3), model->describe (t3), DescriptorMetric::Cosine, tgt, gs, gt) << "\n";
+    }
   }
   catch (const std::exception& e)
   {

@@ -256,7 +256,7 @@ TEST (Training, ScheduleAndSnapshotFieldsAreChecked)
   EXPECT_THROW (loadTrainConfig (dir + "/self.json"), std::runtime_error);
 }
 
-TEST (Training, AContinuationMayGainCentreDirectionsAndHoldOddMomentsBack)
+TEST (Training, AContinuationMayGainCentreDirectionsAndHoldTheOtherHandednessChannelsBack)
 {
   const auto first = smokeConfig (workDirectory () + "/i");
   trainModel (first, true);
@@ -275,12 +275,13 @@ TEST (Training, AContinuationMayGainCentreDirectionsAndHoldOddMomentsBack)
                                               start->describe (computeShapeInputs (shape, start->config ().inputs))),
              1e-6);
 
-  // Training on, with the odd moments held back on half the steps, moves it and stays finite.
+  // Training on, with the other left-right channels held back on half the steps, moves it and
+  // stays finite.
   auto more = still;
   more.output = workDirectory () + "/k/model.sgsoft";
   more.checkpoint_dir = workDirectory () + "/k/checkpoints";
   more.steps = 20;
-  more.odd_moment_dropout = 0.5;
+  more.handedness_dropout = 0.5;
   const TrainResult r = trainModel (more, true);
   EXPECT_TRUE (std::isfinite (r.last_loss));
   const auto trained = SGSoftModel::load (more.output);
@@ -289,23 +290,23 @@ TEST (Training, AContinuationMayGainCentreDirectionsAndHoldOddMomentsBack)
              1e-4);
 }
 
-TEST (Training, OddMomentDropoutIsChecked)
+TEST (Training, HandednessDropoutIsChecked)
 {
   const std::string dir = sgsoft_test::freshDirectory ("dropout_config");
   const std::string base = R"({"output": "m.sgsoft", "checkpoint_dir": "c", "data": {"dataset": "d", "template": "t", "train": ["a"]}, )";
-  sgsoft_test::writeText (dir + "/ok.json", base + R"("odd_moment_dropout": 0.25})");
-  EXPECT_EQ (loadTrainConfig (dir + "/ok.json").odd_moment_dropout, 0.25);
-  sgsoft_test::writeText (dir + "/range.json", base + R"("odd_moment_dropout": 1.5})");
+  sgsoft_test::writeText (dir + "/ok.json", base + R"("handedness_dropout": 0.25, "model": {"inputs": {"centre_directions": true}}})");
+  EXPECT_EQ (loadTrainConfig (dir + "/ok.json").handedness_dropout, 0.25);
+  sgsoft_test::writeText (dir + "/range.json", base + R"("handedness_dropout": 1.5, "model": {"inputs": {"centre_directions": true}}})");
   EXPECT_THROW (loadTrainConfig (dir + "/range.json"), std::runtime_error);
   sgsoft_test::writeText (dir + "/blind.json",
-                          base + R"("odd_moment_dropout": 0.5, "model": {"inputs": {"local_odd_moments": false, "orientation_pairs": "default"}}})");
+                          base + R"("handedness_dropout": 0.5})");
   try
   {
     loadTrainConfig (dir + "/blind.json");
-    FAIL () << "dropout of moments the model does not read must be refused";
+    FAIL () << "a dropout that would leave no left-right cue must be refused";
   }
   catch (const std::exception& e)
   {
-    EXPECT_NE (std::string (e.what ()).find ("odd_moment_dropout"), std::string::npos) << e.what ();
+    EXPECT_NE (std::string (e.what ()).find ("handedness_dropout"), std::string::npos) << e.what ();
   }
 }

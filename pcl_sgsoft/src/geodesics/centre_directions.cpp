@@ -66,7 +66,9 @@ gradientAt (const TangentFit& t, const Eigen::VectorXd& f, int a)
   return t.fit * delta;
 }
 
-/** Distance-weighted means of each centre's (cosine, sine) over the others. */
+/** Distance-weighted means of each centre's (cosine, sine) over the others, each column scaled
+ * to unit root mean square over the centres: the raw means are small (the sines' about 0.03 to
+ * 0.12 on a human) and differ by scale. The scale is the same for a shape and its mirror image. */
 DistanceMatrix
 directionMeans (const CentreDirections& c, const DistanceMatrix& d)
 {
@@ -92,6 +94,12 @@ directionMeans (const CentreDirections& c, const DistanceMatrix& d)
         means (a, 2 * s + 1) = static_cast<float> (sine / total);
       }
     }
+  for (Eigen::Index col = 0; col < means.cols (); ++col)
+  {
+    const double rms = std::sqrt (means.col (col).cast<double> ().squaredNorm () / static_cast<double> (g));
+    if (rms > 0)
+      means.col (col) /= static_cast<float> (rms);
+  }
   return means;
 }
 

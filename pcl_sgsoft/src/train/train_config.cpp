@@ -78,7 +78,7 @@ loadTrainConfig (const std::string& path)
     get (j, "validate_every", c.validate_every);
     get (j, "checkpoint_every", c.checkpoint_every);
     get (j, "snapshot_every", c.snapshot_every);
-    get (j, "odd_moment_dropout", c.odd_moment_dropout);
+    get (j, "handedness_dropout", c.handedness_dropout);
     get (j, "init_model", c.init_model);
     std::string schedule = "cosine";
     get (j, "lr_schedule", schedule);
@@ -192,10 +192,11 @@ loadTrainConfig (const std::string& path)
     throw std::runtime_error (path + ": data.dataset, data.template and data.train are required");
   if (c.output.empty () || c.checkpoint_dir.empty ())
     throw std::runtime_error (path + ": output and checkpoint_dir are required");
-  if (!(c.odd_moment_dropout >= 0.0 && c.odd_moment_dropout <= 1.0))
-    throw std::runtime_error (path + ": odd_moment_dropout must be a probability in [0, 1]");
-  if (c.odd_moment_dropout > 0.0 && !c.model.inputs.local.odd_moments)
-    throw std::runtime_error (path + ": odd_moment_dropout needs the odd moments (local_odd_moments true)");
+  if (!(c.handedness_dropout >= 0.0 && c.handedness_dropout <= 1.0))
+    throw std::runtime_error (path + ": handedness_dropout must be a probability in [0, 1]");
+  if (c.handedness_dropout > 0.0 && !c.model.inputs.centre_directions)
+    throw std::runtime_error (path + ": handedness_dropout needs the centre directions (inputs.centre_directions true), "
+                                     "or a step would leave the shape no left-right cue at all");
   if (c.snapshot_every < 0)
     throw std::runtime_error (path + ": snapshot_every must be 0 (off) or a number of steps");
   if (!c.init_model.empty () && c.init_model == c.output)

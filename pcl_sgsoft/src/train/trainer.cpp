@@ -308,9 +308,17 @@ trainModel (const TrainConfig& c, bool restart)
     model.save ((fs::path (c.checkpoint_dir) / "latest.sgsoft").string ());
   };
 
-  const auto odd_columns = [&] {
-    const auto columns = oddMomentColumns (c.model.inputs);
-    return torch::tensor (std::vector<int64_t> (columns.begin (), columns.end ()), torch::kLong);
+  // The input columns handedness_dropout holds at their mean: every left-right channel but the
+  // centre directions.
+  const auto handedness_columns = [&] {
+    std::vector<int64_t> columns;
+    if (c.model.inputs.local.odd_moments)
+      for (int col : oddMomentColumns (c.model.inputs))
+        columns.push_back (col);
+    const int channels = inputChannels (c.model.inputs);
+    for (int col = channels - static_cast<int> (c.model.inputs.orientation.pairs.size ()); col < channels; ++col)
+      columns.push_back (col);
+    return torch::tensor (columns, torch::kLong);
   }();
   TrainResult result;
   double window_loss = 0, window_soft = 0, window_part = 0, window_sym = 0;
@@ -345,11 +353,12 @@ trainModel (const TrainConfig& c, bool restart)
       static_cast<torch::optim::AdamWOptions&> (g.options ()).lr (learningRate (c, step));
     optimizer.zero_grad ();
     InputTensors shape_in = train_t[s];
-    if (c.odd_moment_dropout > 0.0 && std::uniform_real_distribution<double> (0.0, 1.0) (rng) < c.odd_moment_dropout)
+    if (c.handedness_dropout > 0.0 && std::uniform_real_distribution<double> (0.0, 1.0) (rng) < c.handedness_dropout)
     {
       shape_in.features = shape_in.features.clone ();
-      shape_in.features.index_copy_ (1, odd_columns, net->input_mean.index_select (0, odd_columns).expand (
-                                                         {shape_in.features.size (0), odd_columns.size (0)}));
+      shape_in.features.index_copy_ (1, handedness_columns,
+                                     net->input_mean.index_select (0, handedness_columns)
+                                         .expand ({shape_in.features.size (0), handedness_columns.size (0)}));
     }
     const auto out_s = net->forward (shape_in);
     const auto out_t = net->forward (tmpl_t);

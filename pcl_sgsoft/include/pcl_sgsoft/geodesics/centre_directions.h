@@ -35,8 +35,9 @@ struct CentreDirections
   DistanceMatrix cosine; ///< G x G
   DistanceMatrix sine;   ///< G x G
   /** G x 2S: at each centre, the means of (cosine, sine) over the other centres weighted by
-   * exp(-distance / scale), for each of kCentreDirectionScales: pseudo-scalars of the whole
-   * neighbourhood, which say on which side of the reference direction the body lies. */
+   * exp(-distance / scale), for each of kCentreDirectionScales, each column scaled to unit root
+   * mean square over the centres: pseudo-scalars of the whole neighbourhood, which say on which
+   * side of the reference direction the body lies. */
   DistanceMatrix means;
 
   /** \brief Negates what a reflection negates: the sines and their means. */

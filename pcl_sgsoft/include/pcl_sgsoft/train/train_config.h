@@ -55,11 +55,12 @@ struct TrainConfig
   bool constant_lr = false;    ///< lr_schedule "constant": lr after the warm-up (weight averaging); else cosine decay
   std::string init_model;      ///< start from this model file's parameters and standardisation instead of at random
   int snapshot_every = 0;      ///< also keep the model every so many steps (checkpoint_dir/snapshots), for averaging
-  /** Probability that a training step holds the shape's odd local-frame moments at their mean
-   * (the template keeps them): so that a model with other left-right cues (centre directions)
-   * learns to use those too, not only the moments, which real scans and the synthetic bodies
-   * do not share well. 0: never. */
-  double odd_moment_dropout = 0.0;
+  /** Probability that a training step holds the shape's other left-right channels at their
+   * mean (the odd local-frame moments and the orientation channels; the template keeps them), so
+   * that only the centre directions tell its left from its right: a model learns to read those
+   * too, not only the local channels, which real scans and the synthetic bodies share poorly.
+   * 0: never. Needs ShapeInputOptions::centre_directions. */
+  double handedness_dropout = 0.0;
   int warmup_steps = 500;      ///< linear learning-rate warm-up
   int part_only_steps = 1000;  ///< curriculum phase 1: part loss only
   int blend_steps = 4000;      ///< curriculum phase 2: cosine blend-in of the correspondence and symmetry losses
