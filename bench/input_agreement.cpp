@@ -7,6 +7,9 @@
 // model's map error with one group of input channels held constant, which shows what its
 // left-right decision rests on: run by hand. --radii adds the correlation of the odd local-frame
 // moments at other radii than the model's (which scale carries left and right between two bodies).
+// The centre directions (centreDirections()) are scored too: their means spread to the vertices,
+// and the sines of matched pairs of centres; for a model that reads them, its error without them
+// and with their sines negated.
 #include <pcl_sgsoft/descriptors/local_frame_descriptors.h>
 #include <pcl_sgsoft/descriptors/orientation_descriptors.h>
 #include <pcl_sgsoft/eval/benchmark_dataset.h>
@@ -52,6 +55,22 @@ correlationAtTruth (const DescriptorMatrix& fs, const DescriptorMatrix& ft, int 
   a.array () -= a.mean ();
   b.array () -= b.mean ();
   return a.dot (b) / (a.norm () * b.norm () + 1e-12);
+}
+
+/** Uncentred correlation of column \a c at the ground-truth points: for pseudo-scalars, whose
+ * sign is the point. */
+double
+uncentredCorrelationAtTruth (const DescriptorMatrix& fs, const DescriptorMatrix& ft, int c, const std::vector<int>& gs,
+                             const std::vector<int>& gt)
+{
+  double sum = 0, norm_s = 0, norm_t = 0;
+  for (std::size_t k = 0; k < gs.size (); ++k)
+  {
+    sum += fs (gs[k], c) * ft (gt[k], c);
+    norm_s += fs (gs[k], c) * fs (gs[k], c);
+    norm_t += ft (gt[k], c) * ft (gt[k], c);
+  }
+  return sum / std::sqrt (norm_s * norm_t + 1e-12);
 }
 
 double
@@ -132,18 +151,9 @@ main (int argc, char** argv)
     const DescriptorMatrix os = orientationDescriptors (src, si.features.leftCols (spectral), pairs);
     const DescriptorMatrix ot = orientationDescriptors (tgt, ti.features.leftCols (spectral), pairs);
     for (int c = 0; c < os.cols (); ++c)
-    {
-      double sum = 0, norm_s = 0, norm_t = 0;
-      for (std::size_t k = 0; k < gs.size (); ++k)
-      {
-        sum += os (gs[k], c) * ot (gt[k], c);
-        norm_s += os (gs[k], c) * os (gs[k], c);
-        norm_t += ot (gt[k], c) * ot (gt[k], c);
-      }
       std::cout << "  orientation [" << pairs.pairs[static_cast<std::size_t> (c)].first << ", "
-                << pairs.pairs[static_cast<std::size_t> (c)].second << "]: " << sum / std::sqrt (norm_s * norm_t + 1e-12)
-                << "\n";
-    }
+                << pairs.pairs[static_cast<std::size_t> (c)].second
+                << "]: " << uncentredCorrelationAtTruth (os, ot, c, gs, gt) << "\n";
     DescriptorMatrix spectral_orientation_s (os.rows (), spectral + os.cols ()), spectral_orientation_t (ot.rows (), spectral + ot.cols ());
     spectral_orientation_s << si.features.leftCols (spectral), os;
     spectral_orientation_t << ti.features.leftCols (spectral), ot;
@@ -174,16 +184,7 @@ main (int argc, char** argv)
       const DescriptorMatrix ms = perVertex (sd), mt = perVertex (td);
       std::cout << "centre-direction means (cosine, sine per scale), uncentred correlation at ground truth:";
       for (int c = 0; c < ms.cols (); ++c)
-      {
-        double sum = 0, norm_s = 0, norm_t = 0;
-        for (std::size_t k = 0; k < gs.size (); ++k)
-        {
-          sum += ms (gs[k], c) * mt (gt[k], c);
-          norm_s += ms (gs[k], c) * ms (gs[k], c);
-          norm_t += mt (gt[k], c) * mt (gt[k], c);
-        }
-        std::cout << " " << sum / std::sqrt (norm_s * norm_t + 1e-12);
-      }
+        std::cout << " " << uncentredCorrelationAtTruth (ms, mt, c, gs, gt);
       std::cout << "\n";
       // The pairs themselves: each source centre's ground-truth image, and the target centre
       // nearest it; the sines of the pairs of centres matched so.
