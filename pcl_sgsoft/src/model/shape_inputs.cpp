@@ -54,6 +54,9 @@ inputChannels (const ShapeInputOptions& o)
          static_cast<int> (o.orientation.pairs.size ());
 }
 
+namespace {
+
+/** Input columns of the local-frame moments a reflection negates, at every radius. */
 std::vector<int>
 oddMomentColumns (const ShapeInputOptions& o)
 {
@@ -64,8 +67,6 @@ oddMomentColumns (const ShapeInputOptions& o)
       columns.push_back (first + kLocalFrameValuesPerRadius * static_cast<int> (r) + k);
   return columns;
 }
-
-namespace {
 
 /** The inputs of a surface every vertex of which lies on a face (or of a cloud). */
 ShapeInputs
@@ -119,6 +120,18 @@ inputsOfReferencedVertices (const Surface& surface, const ShapeInputOptions& o, 
 }
 
 } // namespace
+
+std::vector<int>
+handednessColumns (const ShapeInputOptions& o)
+{
+  std::vector<int> columns;
+  if (o.local.odd_moments)
+    columns = oddMomentColumns (o);
+  const int channels = inputChannels (o);
+  for (int c = channels - static_cast<int> (o.orientation.pairs.size ()); c < channels; ++c)
+    columns.push_back (c);
+  return columns;
+}
 
 ShapeInputs
 computeShapeInputs (const Surface& surface, const ShapeInputOptions& o, ShapeInputTimings* timings)
@@ -189,11 +202,8 @@ mirrorShapeInputs (const ShapeInputOptions& o, ShapeInputs& in)
   if (in.features.cols () != inputChannels (o))
     throw std::invalid_argument ("mirrorShapeInputs: the inputs have " + std::to_string (in.features.cols ()) +
                                  " channels, the options give " + std::to_string (inputChannels (o)));
-  if (o.local.odd_moments)
-    for (int c : oddMomentColumns (o))
-      in.features.col (c) *= -1.0f;
-  const int orientation = static_cast<int> (o.orientation.pairs.size ());
-  in.features.rightCols (orientation) *= -1.0f;
+  for (int c : handednessColumns (o))
+    in.features.col (c) *= -1.0f;
   in.centre_directions.mirror ();
 }
 

@@ -311,15 +311,10 @@ trainModel (const TrainConfig& c, bool restart)
   // The input columns handedness_dropout holds at their mean: every left-right channel but the
   // centre directions.
   const auto handedness_columns = [&] {
-    std::vector<int64_t> columns;
-    if (c.model.inputs.local.odd_moments)
-      for (int col : oddMomentColumns (c.model.inputs))
-        columns.push_back (col);
-    const int channels = inputChannels (c.model.inputs);
-    for (int col = channels - static_cast<int> (c.model.inputs.orientation.pairs.size ()); col < channels; ++col)
-      columns.push_back (col);
-    return torch::tensor (columns, torch::kLong);
+    const auto columns = handednessColumns (c.model.inputs);
+    return torch::tensor (std::vector<int64_t> (columns.begin (), columns.end ()), torch::kLong);
   }();
+
   TrainResult result;
   double window_loss = 0, window_soft = 0, window_part = 0, window_sym = 0;
   int window = 0;

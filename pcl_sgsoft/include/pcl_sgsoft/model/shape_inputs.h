@@ -57,9 +57,11 @@ struct ShapeInputTimings
   double geodesics = 0, spectral = 0, local = 0;
 };
 
-/** \brief Input columns of the local-frame moments a reflection negates, at every radius. */
+/** \brief The per-vertex input columns a reflection negates: the odd local-frame moments (when
+ * \a options keeps them) and the orientation channels. mirrorShapeInputs() negates them, and
+ * the trainer's handedness_dropout holds them at their mean. */
 std::vector<int>
-oddMomentColumns (const ShapeInputOptions& options);
+handednessColumns (const ShapeInputOptions& options);
 
 /** \brief Computes the inputs of a validated surface (mesh: heat method; cloud: graph geodesics).
  * Invariant to rotation, translation and uniform scale of the surface. */
