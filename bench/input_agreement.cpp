@@ -8,8 +8,9 @@
 // left-right decision rests on: run by hand. --radii adds the correlation of the odd local-frame
 // moments at other radii than the model's (which scale carries left and right between two bodies).
 // The centre directions (centreDirections()) are scored too: their means spread to the vertices,
-// and the sines of matched pairs of centres; for a model that reads them, its error without them
-// and with their sines negated.
+// the sines of matched pairs of centres, the reference-free signed angles at a centre between two
+// others, and the sines against other reference directions; for a model that reads them, its
+// error without them and with their sines negated.
 #include <pcl_sgsoft/descriptors/local_frame_descriptors.h>
 #include <pcl_sgsoft/descriptors/orientation_descriptors.h>
 #include <pcl_sgsoft/eval/benchmark_dataset.h>
@@ -89,6 +90,141 @@ mapError (const DescriptorMatrix& fs, const DescriptorMatrix& ft, DescriptorMetr
 }
 
 } // namespace
+
+// Uncentred correlation and sign agreement of paired pseudo-scalars.
+struct SignAgreement
+{
+  double sum = 0, norm_x = 0, norm_y = 0, same = 0, count = 0;
+  void
+  add (double x, double y)
+  {
+    sum += x * y;
+    norm_x += x * x;
+    norm_y += y * y;
+    same += (x * y > 0) ? 1 : 0;
+    count += 1;
+  }
+  double correlation () const { return sum / std::sqrt (norm_x * norm_y + 1e-12); }
+  double sameSign () const { return same / std::max (count, 1.0); }
+};
+
+// Each source centre's ground-truth image, and the target centre nearest it (-1: no image).
+static std::vector<int>
+matchedCentres (const ShapeInputs& sd, const ShapeInputs& td, int source_vertices, const std::vector<int>& gs,
+                const std::vector<int>& gt)
+{
+  std::vector<int> image (static_cast<std::size_t> (source_vertices), -1);
+  for (std::size_t k = 0; k < gs.size (); ++k)
+    image[static_cast<std::size_t> (gs[k])] = gt[k];
+  std::vector<int> matched;
+  for (int c : sd.centres)
+  {
+    const int v = image[static_cast<std::size_t> (c)];
+    matched.push_back (v < 0 ? -1 : td.ungroup.centres (v, 0));
+  }
+  return matched;
+}
+
+// G x G sines of the angle from another reference direction than centreDirections()' to each
+// other centre: at each centre, the mean direction towards the others weighted by
+// exp(-d / scale), times its resultant length (in [0, 1]) as the reliability.
+static DistanceMatrix
+sinesAgainstMeanDirection (const ShapeInputs& in, double scale)
+{
+  const auto& cd = in.centre_directions;
+  DistanceMatrix sine = DistanceMatrix::Zero (cd.sine.rows (), cd.sine.cols ());
+  for (Eigen::Index a = 0; a < sine.rows (); ++a)
+  {
+    double zr = 0, zi = 0, wsum = 0;
+    for (Eigen::Index b = 0; b < sine.cols (); ++b)
+    {
+      const double len = std::hypot (cd.cosine (a, b), cd.sine (a, b));
+      if (b == a || len <= 0)
+        continue;
+      const double w = std::exp (-in.centre_distances (a, b) / scale);
+      zr += w * cd.cosine (a, b) / len;
+      zi += w * cd.sine (a, b) / len;
+      wsum += w;
+    }
+    if (std::hypot (zr, zi) <= 0)
+      continue;
+    for (Eigen::Index b = 0; b < sine.cols (); ++b)
+    {
+      const double len = std::hypot (cd.cosine (a, b), cd.sine (a, b));
+      if (b != a && len > 0)
+        sine (a, b) = (cd.sine (a, b) * zr - cd.cosine (a, b) * zi) / (len * wsum);
+    }
+  }
+  return sine;
+}
+
+// The centre directions of pairs of centres matched through the ground truth (sd, td: inputs
+// with them): their sines against centreDirections()' reference and against others; the
+// reference-free signed angle at a centre between two others within 0.3 (sin(phi_c - phi_b));
+// and the centres whose row of sines disagrees (their reference turned round between the shapes).
+static void
+printPairAgreement (const ShapeInputs& sd, const ShapeInputs& td, int source_vertices, const std::vector<int>& gs,
+                    const std::vector<int>& gt)
+{
+  const std::vector<int> matched = matchedCentres (sd, td, source_vertices, gs, gt);
+  const auto valid = [&] (std::size_t a, std::size_t b) {
+    return a != b && matched[a] >= 0 && matched[b] >= 0 && matched[a] != matched[b];
+  };
+  const auto pairSines = [&] (const DistanceMatrix& xs, const DistanceMatrix& ys) {
+    SignAgreement agreement;
+    for (std::size_t a = 0; a < matched.size (); ++a)
+      for (std::size_t b = 0; b < matched.size (); ++b)
+        if (valid (a, b))
+          agreement.add (xs (static_cast<Eigen::Index> (a), static_cast<Eigen::Index> (b)), ys (matched[a], matched[b]));
+    return agreement;
+  };
+  const auto& cs = sd.centre_directions;
+  const auto& ct = td.centre_directions;
+  const SignAgreement sines = pairSines (cs.sine, ct.sine);
+  std::cout << "centre-direction sines of matched pairs of centres: uncentred correlation " << sines.correlation ()
+            << ", same sign " << sines.sameSign () << "\n";
+
+  SignAgreement angles;
+  int rows_reversed = 0, rows = 0;
+  for (std::size_t a = 0; a < matched.size (); ++a)
+  {
+    if (matched[a] < 0)
+      continue;
+    const auto ia = static_cast<Eigen::Index> (a);
+    const int ta = matched[a];
+    SignAgreement row;
+    for (std::size_t b = 0; b < matched.size (); ++b)
+    {
+      if (!valid (a, b))
+        continue;
+      const auto ib = static_cast<Eigen::Index> (b);
+      const int tb = matched[b];
+      row.add (cs.sine (ia, ib), ct.sine (ta, tb));
+      if (sd.centre_distances (ia, ib) > 0.3)
+        continue;
+      for (std::size_t c = 0; c < b; ++c)
+      {
+        const auto ic = static_cast<Eigen::Index> (c);
+        if (!valid (a, c) || sd.centre_distances (ia, ic) > 0.3)
+          continue;
+        const int tc = matched[c];
+        angles.add (cs.sine (ia, ic) * cs.cosine (ia, ib) - cs.cosine (ia, ic) * cs.sine (ia, ib),
+                    ct.sine (ta, tc) * ct.cosine (ta, tb) - ct.cosine (ta, tc) * ct.sine (ta, tb));
+      }
+    }
+    ++rows;
+    rows_reversed += row.sum < 0 ? 1 : 0;
+  }
+  std::cout << "centre-direction signed angles between two other centres within 0.3 (reference-free): "
+            << "uncentred correlation " << angles.correlation () << ", same sign " << angles.sameSign ()
+            << "; centres whose row of sines disagrees: " << rows_reversed << " of " << rows << "\n";
+  for (double scale : {0.05, 0.1, 0.2, 0.4})
+  {
+    const SignAgreement other = pairSines (sinesAgainstMeanDirection (sd, scale), sinesAgainstMeanDirection (td, scale));
+    std::cout << "  sines against the mean direction at scale " << scale << ": uncentred correlation "
+              << other.correlation () << ", same sign " << other.sameSign () << "\n";
+  }
+}
 
 int
 main (int argc, char** argv)
@@ -186,32 +322,7 @@ main (int argc, char** argv)
       for (int c = 0; c < ms.cols (); ++c)
         std::cout << " " << uncentredCorrelationAtTruth (ms, mt, c, gs, gt);
       std::cout << "\n";
-      // The pairs themselves: each source centre's ground-truth image, and the target centre
-      // nearest it; the sines of the pairs of centres matched so.
-      std::vector<int> image (static_cast<std::size_t> (src.numVertices ()), -1);
-      for (std::size_t k = 0; k < gs.size (); ++k)
-        image[static_cast<std::size_t> (gs[k])] = gt[k];
-      std::vector<int> matched;
-      for (int c : sd.centres)
-      {
-        const int v = image[static_cast<std::size_t> (c)];
-        matched.push_back (v < 0 ? -1 : td.ungroup.centres (v, 0));
-      }
-      double sum = 0, norm_s = 0, norm_t = 0, agree = 0, counted = 0;
-      for (std::size_t a = 0; a < matched.size (); ++a)
-        for (std::size_t b = 0; b < matched.size (); ++b)
-          if (a != b && matched[a] >= 0 && matched[b] >= 0 && matched[a] != matched[b])
-          {
-            const double x = sd.centre_directions.sine (static_cast<Eigen::Index> (a), static_cast<Eigen::Index> (b));
-            const double y = td.centre_directions.sine (matched[a], matched[b]);
-            sum += x * y;
-            norm_s += x * x;
-            norm_t += y * y;
-            agree += (x * y > 0) ? 1 : 0;
-            counted += 1;
-          }
-      std::cout << "centre-direction sines of matched pairs of centres: uncentred correlation "
-                << sum / std::sqrt (norm_s * norm_t + 1e-12) << ", same sign " << agree / std::max (counted, 1.0) << "\n";
+      printPairAgreement (sd, td, src.numVertices (), gs, gt);
     }
     const auto rs = patchRadius (si), rt = patchRadius (ti);
     std::cout << "patch radius (farthest member, units of sqrt(area)), mean / sd: source " << rs.first << " / "

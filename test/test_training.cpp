@@ -275,13 +275,14 @@ TEST (Training, AContinuationMayGainCentreDirectionsAndHoldTheOtherHandednessCha
                                               start->describe (computeShapeInputs (shape, start->config ().inputs))),
              1e-6);
 
-  // Training on, with the other left-right channels held back on half the steps, moves it and
-  // stays finite.
+  // Training on, with the other left-right channels held back on half the steps and the centre
+  // directions zeroed on a quarter, moves it and stays finite.
   auto more = still;
   more.output = workDirectory () + "/k/model.sgsoft";
   more.checkpoint_dir = workDirectory () + "/k/checkpoints";
   more.steps = 20;
   more.handedness_dropout = 0.5;
+  more.direction_dropout = 0.25;
   const TrainResult r = trainModel (more, true);
   EXPECT_TRUE (std::isfinite (r.last_loss));
   const auto trained = SGSoftModel::load (more.output);
@@ -290,7 +291,7 @@ TEST (Training, AContinuationMayGainCentreDirectionsAndHoldTheOtherHandednessCha
              1e-4);
 }
 
-TEST (Training, HandednessDropoutIsChecked)
+TEST (Training, CueDropoutIsChecked)
 {
   const std::string dir = sgsoft_test::freshDirectory ("dropout_config");
   const std::string base = R"({"output": "m.sgsoft", "checkpoint_dir": "c", "data": {"dataset": "d", "template": "t", "train": ["a"]}, )";
@@ -309,4 +310,20 @@ TEST (Training, HandednessDropoutIsChecked)
   {
     EXPECT_NE (std::string (e.what ()).find ("handedness_dropout"), std::string::npos) << e.what ();
   }
+  // The centre directions' own dropout: both cues dropped on one step would leave none.
+  const std::string directions = R"("model": {"inputs": {"centre_directions": true}}})";
+  sgsoft_test::writeText (dir + "/both.json", base + R"("handedness_dropout": 0.5, "direction_dropout": 0.5, )" + directions);
+  EXPECT_EQ (loadTrainConfig (dir + "/both.json").direction_dropout, 0.5);
+  sgsoft_test::writeText (dir + "/over.json", base + R"("handedness_dropout": 0.5, "direction_dropout": 0.6, )" + directions);
+  sgsoft_test::writeText (dir + "/no_directions.json", base + R"("direction_dropout": 0.3})");
+  for (const char* bad : {"/over.json", "/no_directions.json"})
+    try
+    {
+      loadTrainConfig (dir + bad);
+      FAIL () << bad << " must be refused";
+    }
+    catch (const std::exception& e)
+    {
+      EXPECT_NE (std::string (e.what ()).find ("direction_dropout"), std::string::npos) << e.what ();
+    }
 }

@@ -79,6 +79,7 @@ loadTrainConfig (const std::string& path)
     get (j, "checkpoint_every", c.checkpoint_every);
     get (j, "snapshot_every", c.snapshot_every);
     get (j, "handedness_dropout", c.handedness_dropout);
+    get (j, "direction_dropout", c.direction_dropout);
     get (j, "init_model", c.init_model);
     std::string schedule = "cosine";
     get (j, "lr_schedule", schedule);
@@ -197,6 +198,11 @@ loadTrainConfig (const std::string& path)
   if (c.handedness_dropout > 0.0 && !c.model.inputs.centre_directions)
     throw std::runtime_error (path + ": handedness_dropout needs the centre directions (inputs.centre_directions true), "
                                      "or a step would leave the shape no left-right cue at all");
+  if (!(c.direction_dropout >= 0.0 && c.direction_dropout <= 1.0 - c.handedness_dropout))
+    throw std::runtime_error (path + ": direction_dropout must be a probability, at most 1 - handedness_dropout "
+                                     "(a step drops one cue or none)");
+  if (c.direction_dropout > 0.0 && !c.model.inputs.centre_directions)
+    throw std::runtime_error (path + ": direction_dropout needs the centre directions (inputs.centre_directions true)");
   if (c.snapshot_every < 0)
     throw std::runtime_error (path + ": snapshot_every must be 0 (off) or a number of steps");
   if (!c.init_model.empty () && c.init_model == c.output)

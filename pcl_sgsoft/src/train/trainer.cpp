@@ -348,12 +348,21 @@ trainModel (const TrainConfig& c, bool restart)
       static_cast<torch::optim::AdamWOptions&> (g.options ()).lr (learningRate (c, step));
     optimizer.zero_grad ();
     InputTensors shape_in = train_t[s];
-    if (c.handedness_dropout > 0.0 && std::uniform_real_distribution<double> (0.0, 1.0) (rng) < c.handedness_dropout)
+    // One draw picks which left-right cue this step drops, if any, so a step keeps at least one.
+    const double cue_draw = c.handedness_dropout > 0.0 || c.direction_dropout > 0.0
+                                ? std::uniform_real_distribution<double> (0.0, 1.0) (rng)
+                                : 1.0;
+    if (cue_draw < c.handedness_dropout)
     {
       shape_in.features = shape_in.features.clone ();
       shape_in.features.index_copy_ (1, handedness_columns,
                                      net->input_mean.index_select (0, handedness_columns)
                                          .expand ({shape_in.features.size (0), handedness_columns.size (0)}));
+    }
+    else if (cue_draw < c.handedness_dropout + c.direction_dropout)
+    {
+      shape_in.centre_directions = torch::zeros_like (shape_in.centre_directions);
+      shape_in.direction_means = torch::zeros_like (shape_in.direction_means);
     }
     const auto out_s = net->forward (shape_in);
     const auto out_t = net->forward (tmpl_t);

@@ -61,6 +61,12 @@ struct TrainConfig
    * too, not only the local channels, which real scans and the synthetic bodies share poorly.
    * 0: never. Needs ShapeInputOptions::centre_directions. */
   double handedness_dropout = 0.0;
+  /** Probability that a training step instead zeroes the shape's centre directions (as where
+   * their reference direction is unreliable), so that only the local channels tell its left from
+   * its right: a model that meets both kinds of step learns to weigh both cues, not to follow the
+   * one that is strongest on the synthetic bodies. Never on the same step as handedness_dropout
+   * (their sum is at most 1). 0: never. Needs ShapeInputOptions::centre_directions. */
+  double direction_dropout = 0.0;
   int warmup_steps = 500;      ///< linear learning-rate warm-up
   int part_only_steps = 1000;  ///< curriculum phase 1: part loss only
   int blend_steps = 4000;      ///< curriculum phase 2: cosine blend-in of the correspondence and symmetry losses
