@@ -12,6 +12,7 @@
 // others, and the sines against other reference directions; for a model that reads them, its
 // error without them and with their sines negated.
 #include <pcl_sgsoft/descriptors/local_frame_descriptors.h>
+#include <complex>
 #include <pcl_sgsoft/descriptors/orientation_descriptors.h>
 #include <pcl_sgsoft/eval/benchmark_dataset.h>
 #include <pcl_sgsoft/eval/sgsoft_method.h>
@@ -158,6 +159,40 @@ sinesAgainstMeanDirection (const ShapeInputs& in, double scale)
   return sine;
 }
 
+// Like sinesAgainstMeanDirection, against an axis instead: the mean of the doubled direction
+// angles (an axis, defined where directions spread both ways, as on the torso), turned to the
+// side of the mean direction, unit reliability.
+static DistanceMatrix
+sinesAgainstAxis (const ShapeInputs& in)
+{
+  const auto& cd = in.centre_directions;
+  DistanceMatrix sine = DistanceMatrix::Zero (cd.sine.rows (), cd.sine.cols ());
+  for (Eigen::Index a = 0; a < sine.rows (); ++a)
+  {
+    std::complex<double> doubled = 0, mean = 0;
+    for (Eigen::Index b = 0; b < sine.cols (); ++b)
+    {
+      const std::complex<double> z (cd.cosine (a, b), cd.sine (a, b));
+      if (b == a || std::abs (z) <= 0)
+        continue;
+      doubled += (z / std::abs (z)) * (z / std::abs (z));
+      mean += z / std::abs (z);
+    }
+    if (std::abs (doubled) <= 0)
+      continue;
+    std::complex<double> axis = std::sqrt (doubled / std::abs (doubled));
+    if ((mean * std::conj (axis)).real () < 0)
+      axis = -axis;
+    for (Eigen::Index b = 0; b < sine.cols (); ++b)
+    {
+      const std::complex<double> z (cd.cosine (a, b), cd.sine (a, b));
+      if (b != a && std::abs (z) > 0)
+        sine (a, b) = static_cast<float> ((z / std::abs (z) * std::conj (axis)).imag ());
+    }
+  }
+  return sine;
+}
+
 // The centre directions of pairs of centres matched through the ground truth (sd, td: inputs
 // with them): their sines against centreDirections()' reference and against others; the
 // reference-free signed angle at a centre between two others within 0.3 (sin(phi_c - phi_b));
@@ -218,6 +253,52 @@ printPairAgreement (const ShapeInputs& sd, const ShapeInputs& td, int source_ver
   std::cout << "centre-direction signed angles between two other centres within 0.3 (reference-free): "
             << "uncentred correlation " << angles.correlation () << ", same sign " << angles.sameSign ()
             << "; centres whose row of sines disagrees: " << rows_reversed << " of " << rows << "\n";
+  // By the reliability of the row's reference (the length of its (cosine, sine)): 0.5 is the
+  // median's.
+  for (const bool reliable : {true, false})
+  {
+    SignAgreement part;
+    for (std::size_t a = 0; a < matched.size (); ++a)
+      for (std::size_t b = 0; b < matched.size (); ++b)
+      {
+        const auto ia = static_cast<Eigen::Index> (a), ib = static_cast<Eigen::Index> (b);
+        if (valid (a, b) && (std::hypot (cs.cosine (ia, ib), cs.sine (ia, ib)) > 0.5) == reliable)
+          part.add (cs.sine (ia, ib), ct.sine (matched[a], matched[b]));
+      }
+    std::cout << "  sines of rows whose reference reliability is " << (reliable ? "above" : "below")
+              << " 0.5: uncentred correlation " << part.correlation () << ", same sign " << part.sameSign () << " ("
+              << part.count << " pairs)\n";
+  }
+  // At each centre, the mean over the others of the sine at the OTHER centre towards it (how the
+  // rest of the body sees it: on which side), weighted by exp(-d / scale); against the mean of its
+  // own sines towards the others.
+  for (double scale : {0.2, 0.4, 0.8})
+  {
+    SignAgreement seen, own;
+    const auto means = [scale] (const ShapeInputs& in, int a, bool transposed) {
+      double sum = 0, weights = 0;
+      for (Eigen::Index b = 0; b < in.centre_distances.rows (); ++b)
+        if (b != a)
+        {
+          const double w = std::exp (-in.centre_distances (a, b) / scale);
+          sum += w * (transposed ? in.centre_directions.sine (b, a) : in.centre_directions.sine (a, b));
+          weights += w;
+        }
+      return sum / weights;
+    };
+    for (std::size_t a = 0; a < matched.size (); ++a)
+      if (matched[a] >= 0)
+      {
+        seen.add (means (sd, static_cast<int> (a), true), means (td, matched[a], true));
+        own.add (means (sd, static_cast<int> (a), false), means (td, matched[a], false));
+      }
+    std::cout << "  per-centre mean sine at scale " << scale << ", seen from the others: uncentred correlation "
+              << seen.correlation () << ", same sign " << seen.sameSign () << "; its own: " << own.correlation ()
+              << ", " << own.sameSign () << "\n";
+  }
+  const SignAgreement axis = pairSines (sinesAgainstAxis (sd), sinesAgainstAxis (td));
+  std::cout << "  sines against the axis of the directions: uncentred correlation " << axis.correlation ()
+            << ", same sign " << axis.sameSign () << "\n";
   for (double scale : {0.05, 0.1, 0.2, 0.4})
   {
     const SignAgreement other = pairSines (sinesAgainstMeanDirection (sd, scale), sinesAgainstMeanDirection (td, scale));
@@ -386,6 +467,7 @@ main (int argc, char** argv)
         in->centre_directions.cosine.setZero ();
         in->centre_directions.sine.setZero ();
         in->centre_directions.means.setZero ();
+        in->centre_directions.seen_means.setZero ();
       }
       for (ShapeInputs* in : {&s3, &t3})
         in->centre_directions.mirror ();

@@ -155,11 +155,16 @@ TEST (CentreDirections, RigidMotionKeepsThemAndAReflectionNegatesTheSines)
   EXPECT_LT (sgsoft_test::relativeDifference (moved.cosine, cd.cosine), 1e-4);
   EXPECT_LT (sgsoft_test::relativeDifference (moved.sine, cd.sine), 1e-4);
   EXPECT_LT (sgsoft_test::relativeDifference (moved.means, cd.means), 1e-4);
+  EXPECT_LT (sgsoft_test::relativeDifference (moved.seen_means, cd.seen_means), 1e-4);
+  ASSERT_EQ (cd.seen_means.cols (), cd.means.cols ());
+  EXPECT_GT (sgsoft_test::relativeDifference (cd.seen_means, cd.means), 0.1) << "seen from the others is not the same";
   CentreDirections mirror = centreDirections (sgsoft_test::mirrored (s), in.centres, in.centre_distances);
   EXPECT_LT (sgsoft_test::relativeDifference (mirror.cosine, cd.cosine), 1e-4);
   EXPECT_LT (sgsoft_test::relativeDifference (mirror.sine, -cd.sine), 1e-4);
+  EXPECT_GT (sgsoft_test::relativeDifference (mirror.seen_means, cd.seen_means), 0.1) << "a reflection changes them";
   mirror.mirror ();
   EXPECT_LT (sgsoft_test::relativeDifference (mirror.means, cd.means), 1e-4);
+  EXPECT_LT (sgsoft_test::relativeDifference (mirror.seen_means, cd.seen_means), 1e-4);
   EXPECT_THROW (centreDirections (s, in.centres, DistanceMatrix::Zero (3, 3)), std::invalid_argument);
   std::vector<int> outside = in.centres;
   outside.back () = s.numVertices ();
@@ -177,4 +182,5 @@ TEST (CentreDirections, MirroredInputsCarryThem)
   mirrorShapeInputs (o, in);
   EXPECT_LT (sgsoft_test::relativeDifference (mirror.centre_directions.sine, in.centre_directions.sine), 1e-3);
   EXPECT_LT (sgsoft_test::relativeDifference (mirror.centre_directions.means, in.centre_directions.means), 1e-3);
+  EXPECT_LT (sgsoft_test::relativeDifference (mirror.centre_directions.seen_means, in.centre_directions.seen_means), 1e-3);
 }

@@ -272,3 +272,35 @@ TEST (SGSoftModel, AModelGainingCentreDirectionsFirstComputesWhatItContinues)
     EXPECT_NE (std::string (e.what ()).find ("centre directions"), std::string::npos) << e.what ();
   }
 }
+
+TEST (SGSoftModel, AModelGainingSeenDirectionsFirstComputesWhatItContinues)
+{
+  // The directions as the other centres see each one: gained like the directions themselves,
+  // and refused without them.
+  ModelConfig with = smallConfig ();
+  with.inputs.centre_directions = true;
+  ModelConfig seen = with;
+  seen.inputs.seen_directions = true;
+  EXPECT_TRUE (modelConfigFromJson (modelConfigToJson (seen)).inputs.seen_directions);
+  EXPECT_FALSE (modelConfigFromJson ("{}").inputs.seen_directions) << "older model files have none";
+  EXPECT_THROW (modelConfigFromJson (R"({"inputs": {"seen_directions": true}})"), std::exception);
+  const SGSoftModel source (with, 3);
+  SGSoftModel target (seen, 4);
+  EXPECT_GT (target.parameterCount (), source.parameterCount ());
+  target.copyParametersFrom (source);
+  const Surface s = sgsoft_test::makeBumpyShape (800);
+  ShapeInputs in = computeShapeInputs (s, seen.inputs);
+  EXPECT_LT (sgsoft_test::relativeDifference (target.describe (in), source.describe (in)), 1e-6);
+  SGSoftModel back (with, 5);
+  EXPECT_THROW (back.copyParametersFrom (target), ModelError);
+  in.centre_directions.seen_means.resize (0, 0);
+  try
+  {
+    target.describe (in);
+    ADD_FAILURE () << "inputs without seen means were accepted";
+  }
+  catch (const ModelError& e)
+  {
+    EXPECT_NE (std::string (e.what ()).find ("seen_means"), std::string::npos) << e.what ();
+  }
+}

@@ -262,10 +262,12 @@ TEST (Training, AContinuationMayGainCentreDirectionsAndHoldTheOtherHandednessCha
   trainModel (first, true);
   const auto start = SGSoftModel::load (first.output);
 
-  // With no steps, the model that gains the centre directions computes what its start does.
+  // With no steps, the model that gains the centre directions (and the seen directions)
+  // computes what its start does.
   auto still = smokeConfig (workDirectory () + "/j");
   still.init_model = first.output;
   still.model.inputs.centre_directions = true;
+  still.model.inputs.seen_directions = true;
   still.steps = 0;
   trainModel (still, true);
   const Surface shape = sgsoft_test::makeBumpyShape (500);
@@ -286,9 +288,14 @@ TEST (Training, AContinuationMayGainCentreDirectionsAndHoldTheOtherHandednessCha
   const TrainResult r = trainModel (more, true);
   EXPECT_TRUE (std::isfinite (r.last_loss));
   const auto trained = SGSoftModel::load (more.output);
-  EXPECT_GT (sgsoft_test::relativeDifference (trained->describe (computeShapeInputs (shape, trained->config ().inputs)),
+  ShapeInputs in = computeShapeInputs (shape, trained->config ().inputs);
+  const DescriptorMatrix trained_descriptors = trained->describe (in);
+  EXPECT_GT (sgsoft_test::relativeDifference (trained_descriptors,
                                               gained->describe (computeShapeInputs (shape, gained->config ().inputs))),
              1e-4);
+  // It has learnt to read the directions as the others see each centre (their means alone).
+  in.centre_directions.seen_means *= -1.0f;
+  EXPECT_GT (sgsoft_test::relativeDifference (trained->describe (in), trained_descriptors), 1e-6);
 }
 
 TEST (Training, CueDropoutIsChecked)

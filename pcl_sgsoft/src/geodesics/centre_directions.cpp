@@ -70,7 +70,7 @@ gradientAt (const TangentFit& t, const Eigen::VectorXd& f, int a)
  * to unit root mean square over the centres: the raw means are small (the sines' about 0.03 to
  * 0.12 on a human) and differ by scale. The scale is the same for a shape and its mirror image. */
 DistanceMatrix
-directionMeans (const CentreDirections& c, const DistanceMatrix& d)
+directionMeans (const DistanceMatrix& cosines, const DistanceMatrix& sines, const DistanceMatrix& d)
 {
   const Eigen::Index g = d.rows ();
   const Eigen::Index scales = static_cast<Eigen::Index> (std::size (kCentreDirectionScales));
@@ -85,8 +85,8 @@ directionMeans (const CentreDirections& c, const DistanceMatrix& d)
           continue;
         const double w = std::exp (-static_cast<double> (d (a, b)) / kCentreDirectionScales[s]);
         total += w;
-        cosine += w * c.cosine (a, b);
-        sine += w * c.sine (a, b);
+        cosine += w * cosines (a, b);
+        sine += w * sines (a, b);
       }
       if (total > 0)
       {
@@ -103,14 +103,22 @@ directionMeans (const CentreDirections& c, const DistanceMatrix& d)
   return means;
 }
 
+void
+setMeans (CentreDirections& c, const DistanceMatrix& d)
+{
+  c.means = directionMeans (c.cosine, c.sine, d);
+  c.seen_means = directionMeans (c.cosine.transpose (), c.sine.transpose (), d);
+}
+
 } // namespace
 
 void
 CentreDirections::mirror ()
 {
   sine *= -1.0f;
-  for (Eigen::Index s = 1; s < means.cols (); s += 2)
-    means.col (s) *= -1.0f;
+  for (DistanceMatrix* m : {&means, &seen_means})
+    for (Eigen::Index s = 1; s < m->cols (); s += 2)
+      m->col (s) *= -1.0f;
 }
 
 CentreDirections
@@ -128,7 +136,7 @@ centreDirections (const Surface& surface, const std::vector<int>& centres, const
   out.sine = DistanceMatrix::Zero (g, g);
   if (g < 3)
   {
-    out.means = directionMeans (out, d);
+    setMeans (out, d);
     return out; // no tangent fit from fewer than two neighbours
   }
 
@@ -168,7 +176,7 @@ centreDirections (const Surface& surface, const std::vector<int>& centres, const
       out.sine (a, b) = static_cast<float> (reliability * (r.x () * towards.y () - r.y () * towards.x ()) / (rn * tn));
     }
   }
-  out.means = directionMeans (out, d);
+  setMeans (out, d);
   return out;
 }
 

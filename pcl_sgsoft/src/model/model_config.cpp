@@ -29,7 +29,8 @@ modelConfigToJson (const ModelConfig& c)
         {"local_area_weighted", in.local.area_weighted},
         {"local_odd_moments", in.local.odd_moments},
         {"orientation_pairs", in.orientation.pairs},
-        {"centre_directions", in.centre_directions}}},
+        {"centre_directions", in.centre_directions},
+        {"seen_directions", in.seen_directions}}},
       {"vertex_width", c.vertex_width},
       {"token_width", c.token_width},
       {"layers", c.layers},
@@ -81,6 +82,9 @@ modelConfigFromJson (const std::string& text)
       get (in, "local_area_weighted", c.inputs.local.area_weighted);
       get (in, "local_odd_moments", c.inputs.local.odd_moments);
       get (in, "centre_directions", c.inputs.centre_directions);
+      get (in, "seen_directions", c.inputs.seen_directions);
+      if (c.inputs.seen_directions && !c.inputs.centre_directions)
+        throw std::runtime_error ("inputs.seen_directions needs inputs.centre_directions");
       // A list of [f, g] spectral-channel pairs, or "default" (defaultOrientationPairs); absent:
       // none, as in models saved before these channels existed.
       if (in.contains ("orientation_pairs") && in["orientation_pairs"].is_string ())

@@ -30,13 +30,16 @@ sameTensors (const ModelConfig& a, const ModelConfig& b)
 }
 
 /** Whether a model of configuration \a target can continue one of \a source: the same tensors,
- * or those and the centre-direction modules, which \a target adds (they start at zero output). */
+ * or those and the centre-direction or seen-direction modules, which \a target adds (they start
+ * at zero output). */
 bool
 canContinue (const ModelConfig& target, const ModelConfig& source)
 {
   ModelConfig comparable = source;
   if (target.inputs.centre_directions)
     comparable.inputs.centre_directions = true;
+  if (target.inputs.seen_directions)
+    comparable.inputs.seen_directions = true;
   return sameTensors (target, comparable);
 }
 
@@ -226,6 +229,11 @@ SGSoftModel::describe (const ShapeInputs& inputs) const
       (inputs.centre_directions.sine.rows () != g || inputs.centre_directions.sine.cols () != g))
     throw ModelError ("the model reads centre directions and the shape inputs have none for their " + std::to_string (g) +
                       " centres (compute them with the model's input options)");
+  if (impl_->config.inputs.seen_directions &&
+      (inputs.centre_directions.seen_means.rows () != g || inputs.centre_directions.seen_means.cols () !=
+                                                               inputs.centre_directions.means.cols ()))
+    throw ModelError ("the model reads the centre directions as the others see them and the shape inputs have no "
+                      "seen_means for their " + std::to_string (g) + " centres");
   torch::NoGradGuard no_grad;
   const auto out = impl_->network->forward (toTensors (inputs));
   const auto d = out.descriptors.contiguous ();

@@ -34,7 +34,8 @@ zeroOutputMlp (int in, int hidden, int out)
 
 } // namespace
 
-const char* const kCentreDirectionModules[2] = {"direction_bias_mlp.", "direction_token_mlp."};
+const char* const kCentreDirectionModules[4] = {"direction_bias_mlp.", "direction_token_mlp.", "seen_bias_mlp.",
+                                                "seen_token_mlp."};
 
 InputTensors
 toTensors (const ShapeInputs& in)
@@ -51,6 +52,7 @@ toTensors (const ShapeInputs& in)
   {
     t.centre_directions = torch::stack ({floatTensor (in.centre_directions.cosine), floatTensor (in.centre_directions.sine)}, 2);
     t.direction_means = floatTensor (in.centre_directions.means);
+    t.seen_means = floatTensor (in.centre_directions.seen_means);
   }
   return t;
 }
@@ -108,6 +110,12 @@ SGSoftNetworkImpl::SGSoftNetworkImpl (const ModelConfig& c) : config (c)
     direction_token_mlp =
         register_module ("direction_token_mlp", zeroOutputMlp (2 * static_cast<int> (std::size (kCentreDirectionScales)), w, w));
   }
+  if (c.inputs.seen_directions)
+  {
+    seen_bias_mlp = register_module ("seen_bias_mlp", zeroOutputMlp (3, 16, c.heads));
+    seen_token_mlp =
+        register_module ("seen_token_mlp", zeroOutputMlp (2 * static_cast<int> (std::size (kCentreDirectionScales)), w, w));
+  }
 }
 
 NetworkOutput
@@ -152,6 +160,13 @@ SGSoftNetworkImpl::forward (const InputTensors& in)
     const auto direction_bias = direction_bias_mlp->forward (pair).permute ({2, 0, 1});         // H x G x G
     bias = bias.defined () ? bias + direction_bias : direction_bias;
     tokens = tokens + direction_token_mlp->forward (in.direction_means);
+  }
+  // And as the others see each centre: on which side of them it lies.
+  if (config.inputs.seen_directions)
+  {
+    const auto seen = torch::cat ({in.centre_directions.transpose (0, 1), in.centre_distances.unsqueeze (2)}, 2);
+    bias = bias + seen_bias_mlp->forward (seen).permute ({2, 0, 1});
+    tokens = tokens + seen_token_mlp->forward (in.seen_means);
   }
 
   // Transformer fusion with hierarchical aggregation of every layer's output.

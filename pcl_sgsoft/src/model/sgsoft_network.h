@@ -20,6 +20,7 @@ struct InputTensors
   torch::Tensor centre_distances; // G x G float
   torch::Tensor centre_directions; // G x G x 2 float (cosine, sine); undefined unless the inputs have them
   torch::Tensor direction_means;   // G x 2S float (CentreDirections::means); likewise
+  torch::Tensor seen_means;        // G x 2S float (CentreDirections::seen_means); likewise
 };
 
 InputTensors
@@ -62,11 +63,15 @@ struct SGSoftNetworkImpl : torch::nn::Module
   // (cosine, sine, distance), and a token term from their distance-weighted means (CentreDirections::means).
   // Their last layers start at zero, so that a model that gains them computes what it did.
   torch::nn::Sequential direction_bias_mlp{nullptr}, direction_token_mlp{nullptr};
+  // The same from the other side (inputs.seen_directions): a bias from the transposed pair's
+  // (cosine, sine, distance), a token term from CentreDirections::seen_means; also zero at first.
+  torch::nn::Sequential seen_bias_mlp{nullptr}, seen_token_mlp{nullptr};
 };
 TORCH_MODULE (SGSoftNetwork);
 
-/** Names of the parameters that only models with centre directions have (prefixes). */
-extern const char* const kCentreDirectionModules[2];
+/** Names of the parameters that only models with centre directions have (prefixes): the
+ * directions' own, then the seen directions'. A model may gain them (copyParametersFrom). */
+extern const char* const kCentreDirectionModules[4];
 
 } // namespace sgsoft
 } // namespace pcl

@@ -363,6 +363,7 @@ trainModel (const TrainConfig& c, bool restart)
     {
       shape_in.centre_directions = torch::zeros_like (shape_in.centre_directions);
       shape_in.direction_means = torch::zeros_like (shape_in.direction_means);
+      shape_in.seen_means = torch::zeros_like (shape_in.seen_means);
     }
     const auto out_s = net->forward (shape_in);
     const auto out_t = net->forward (tmpl_t);

@@ -39,8 +39,13 @@ struct CentreDirections
    * mean square over the centres: pseudo-scalars of the whole neighbourhood, which say on which
    * side of the reference direction the body lies. */
   DistanceMatrix means;
+  /** G x 2S: the same means of the transposed pairs: at each centre a, of the (cosine, sine) at
+   * the other centres b of the direction towards a. How the rest of the body sees a centre: on a
+   * limb, where the directions towards the others nearly all follow the limb and their sines say
+   * little, the torso sees it on one side or the other. */
+  DistanceMatrix seen_means;
 
-  /** \brief Negates what a reflection negates: the sines and their means. */
+  /** \brief Negates what a reflection negates: the sines and the means of the sines. */
   void
   mirror ();
 };

@@ -32,6 +32,10 @@ struct ShapeInputOptions
   /** Oriented directions between the centres (centreDirections()), for the network's attention;
    * false in models trained before they existed. */
   bool centre_directions = false;
+  /** The network also reads the centre directions as the other centres see each one (the
+   * transposed pairs and CentreDirections::seen_means); needs centre_directions. False in models
+   * trained before this existed. */
+  bool seen_directions = false;
 };
 
 /** \brief Number of per-vertex input channels for \a options. */
