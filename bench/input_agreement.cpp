@@ -267,7 +267,7 @@ printPairAgreement (const ShapeInputs& sd, const ShapeInputs& td, int source_ver
       }
     std::cout << "  sines of rows whose reference reliability is " << (reliable ? "above" : "below")
               << " 0.5: uncentred correlation " << part.correlation () << ", same sign " << part.sameSign () << " ("
-              << part.count << " pairs)\n";
+              << static_cast<long> (part.count) << " pairs)\n";
   }
   // At each centre, the mean over the others of the sine at the OTHER centre towards it (how the
   // rest of the body sees it: on which side), weighted by exp(-d / scale); against the mean of its

@@ -1,6 +1,6 @@
 // time_pair SRC TGT [--model FILE] [--repeat N]: one pair from loaded meshes to the map with the
 // SGSoft model, repeated; prints the median split (geodesics, spectral, local frames, network,
-// retrieval) and the peak resident memory. A benchmark program: run by hand, not by ctest.
+// retrieval), the model's size and the peak resident memory. A benchmark program: run by hand, not by ctest.
 #include <pcl_sgsoft/eval/sgsoft_method.h>
 #include <pcl_sgsoft/mesh/surface_io.h>
 #include <pcl_sgsoft/model/sgsoft_model.h>
@@ -63,7 +63,8 @@ main (int argc, char** argv)
       (void) nn;
     }
     std::cout << "pair " << argv[1] << " (" << src.numVertices () << " vertices) -> " << argv[2] << " ("
-              << tgt.numVertices () << " vertices), " << repeat << " runs, medians in seconds:\n";
+              << tgt.numVertices () << " vertices), model " << model_path << " (" << model->parameterCount ()
+              << " parameters), " << repeat << " runs, medians in seconds:\n";
     for (auto& [name, v] : t)
     {
       std::sort (v.begin (), v.end ());
