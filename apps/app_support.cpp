@@ -4,6 +4,7 @@
 #include <pcl_sgsoft/eval/geodesic_error.h>
 #include <pcl_sgsoft/eval/sgsoft_method.h>
 #include <pcl_sgsoft/mesh/surface_io.h>
+#include <pcl_sgsoft/model/shape_inputs.h>
 #include <pcl_sgsoft/registration/descriptor_matching.h>
 
 #include <chrono>
@@ -62,8 +63,64 @@ since (std::chrono::steady_clock::time_point t)
 }
 } // namespace
 
+namespace {
+
+/** A loaded shape's network inputs kept, so that its mirror image costs one more forward pass only. */
+struct Described
+{
+  ShapeInputs inputs;
+  DescribedShape shape;
+};
+
+Described
+describeShape (const Surface& surface, const SGSoftModel& model)
+{
+  Described d;
+  d.inputs = computeShapeInputs (surface, model.config ().inputs);
+  d.shape.surface = &surface;
+  d.shape.descriptors = model.describe (d.inputs);
+  d.shape.basis = std::move (d.inputs.eigenpairs);
+  return d;
+}
+
+MirroredDescriptors
+mirroredDescriptors (const Described& d, const SGSoftModel& model)
+{
+  return [&d, &model] {
+    ShapeInputs mirrored = d.inputs;
+    mirrorShapeInputs (model.config ().inputs, mirrored);
+    return model.describe (mirrored);
+  };
+}
+
+} // namespace
+
+pcl::sgsoft::DenseMapOptions
+mapOptions (const Arguments& args)
+{
+  DenseMapOptions o;
+  o.refine = !args.has ("--raw");
+  o.left_right = args.has ("--left-right");
+  if (args.has ("--zoomout"))
+  {
+    const auto& v = args.options.at ("--zoomout");
+    o.zoomout.initial_size = std::stoi (v[0]);
+    o.zoomout.final_size = std::stoi (v[1]);
+    o.zoomout.step = std::stoi (v[2]);
+  }
+  return o;
+}
+
+const std::map<std::string, int>&
+mapOptionArity ()
+{
+  static const std::map<std::string, int> arity{{"--raw", 0}, {"--left-right", 0}, {"--zoomout", 3}};
+  return arity;
+}
+
 MatchedShapes
-matchFiles (const std::string& source_path, const std::string& target_path, const SGSoftModel& model)
+matchFiles (const std::string& source_path, const std::string& target_path, const SGSoftModel& model,
+            const DenseMapOptions& options, Directions directions)
 {
   MatchedShapes m;
   auto t = std::chrono::steady_clock::now ();
@@ -71,15 +128,31 @@ matchFiles (const std::string& source_path, const std::string& target_path, cons
   m.target = loadSurface (target_path);
   m.seconds_load = since (t);
   t = std::chrono::steady_clock::now ();
-  const DescriptorMatrix ds = model.describe (m.source), dt = model.describe (m.target);
+  const Described source = describeShape (m.source, model), target = describeShape (m.target, model);
   m.seconds_describe = since (t);
-  t = std::chrono::steady_clock::now ();
-  const auto forward = exactNearestNeighbours (ds, dt, DescriptorMetric::Cosine);
-  const auto backward = exactNearestNeighbours (dt, ds, DescriptorMetric::Cosine);
-  m.seconds_match = since (t);
-  m.source_to_target = forward.index;
-  m.similarity = forward.score;
-  m.target_to_source = backward.index;
+  if (directions != Directions::Backward)
+  {
+    const DenseMap forward = denseMap (source.shape, target.shape, options, mirroredDescriptors (source, model));
+    m.seconds_match += forward.seconds_search;
+    m.seconds_refine += forward.seconds_refine;
+    m.seconds_decision += forward.seconds_decision;
+    m.source_to_target = forward.source_to_target;
+    m.choice = forward.choice;
+    m.tried_alternative = forward.tried_alternative;
+    m.orientation = forward.orientation;
+    m.similarity.resize (m.source_to_target.size ());
+    for (std::size_t i = 0; i < m.source_to_target.size (); ++i)
+      m.similarity[i] = source.shape.descriptors.row (static_cast<Eigen::Index> (i))
+                            .dot (target.shape.descriptors.row (m.source_to_target[i]));
+  }
+  if (directions != Directions::Forward)
+  {
+    const DenseMap backward = denseMap (target.shape, source.shape, options, mirroredDescriptors (target, model));
+    m.seconds_match += backward.seconds_search;
+    m.seconds_refine += backward.seconds_refine;
+    m.seconds_decision += backward.seconds_decision;
+    m.target_to_source = backward.source_to_target;
+  }
   return m;
 }
 

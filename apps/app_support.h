@@ -4,6 +4,7 @@
 
 #include <pcl_sgsoft/mesh/surface.h>
 #include <pcl_sgsoft/model/sgsoft_model.h>
+#include <pcl_sgsoft/registration/dense_map.h>
 
 #include <map>
 #include <string>
@@ -34,12 +35,38 @@ struct MatchedShapes
   pcl::sgsoft::Surface source, target;
   std::vector<int> source_to_target, target_to_source; // indices into the loaded vertices
   std::vector<float> similarity;                       // cosine similarity of each source match
-  double seconds_load = 0, seconds_describe = 0, seconds_match = 0;
+  pcl::sgsoft::MapChoice choice = pcl::sgsoft::MapChoice::Direct; // what the left-right decision returned
+  bool tried_alternative = false;
+  double orientation = 0;                                  // mapOrientation() score of source_to_target
+  double seconds_load = 0, seconds_describe = 0, seconds_match = 0, seconds_refine = 0, seconds_decision = 0;
 };
 
-/** Loads both files (meshes or point clouds), one network pass each, exact cosine matching. */
+/** The options every matching app shares: --raw (no refinement), --left-right,
+ * --zoomout FIRST LAST STEP; and their arities for parseArguments(). */
+pcl::sgsoft::DenseMapOptions
+mapOptions (const Arguments& args);
+const std::map<std::string, int>&
+mapOptionArity ();
+/** The usage lines of those options. */
+constexpr const char* kMapOptionsUsage =
+    "  --raw                  plain nearest-neighbour map (no spectral refinement)\n"
+    "  --zoomout F L S        refinement basis sizes: first, last, step (default 16 64 4)\n"
+    "  --left-right           test-time left-right decision (one more network pass per shape)\n";
+
+/** Which maps an app needs (each refined direction costs its own ZoomOut). */
+enum class Directions
+{
+  Forward,  ///< source_to_target (and similarity)
+  Backward, ///< target_to_source
+  Both
+};
+
+/** Loads both files (meshes or point clouds), one network pass each, exact cosine matching, then
+ * what \a options ask for (refinement and the left-right decision), in the \a directions asked
+ * for; a map not asked for is left empty. */
 MatchedShapes
-matchFiles (const std::string& source_path, const std::string& target_path, const pcl::sgsoft::SGSoftModel& model);
+matchFiles (const std::string& source_path, const std::string& target_path, const pcl::sgsoft::SGSoftModel& model,
+            const pcl::sgsoft::DenseMapOptions& options, Directions directions);
 
 /** Mean geodesic error (x1, in units of sqrt(target area)) and the per-line errors of a map
  * under ground-truth files (.vts, 1-based, line k of one corresponds to line k of the other). */

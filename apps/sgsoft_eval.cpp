@@ -32,6 +32,8 @@ usage ()
                "                   [--save-maps OUTDIR] [--report OUT.json] [--cache DIR]\n"
                "                   [--split test|train] [--classes a,b,...] [--radius R] [--threads T]\n"
                "                   [--model FILE] [--random-rotation SEED] [--quiet]\n"
+               "                   [--refine] [--zoomout FIRST,LAST,STEP] [--zoomout-samples N]\n"
+               "                   [--left-right] [--min-orientation S]\n"
                "methods:";
   for (const auto& n : descriptorMethodNames ())
     std::cerr << ' ' << n;
@@ -101,6 +103,27 @@ main (int argc, char** argv)
         method_options.threads = std::stoi (value ());
       else if (a == "--random-rotation")
         options.random_rotation_seed = std::stoull (value ());
+      else if (a == "--refine")
+        options.map.refine = true;
+      else if (a == "--left-right")
+        options.map.left_right = true;
+      else if (a == "--min-orientation")
+        options.map.min_orientation = std::stod (value ());
+      else if (a == "--zoomout")
+      {
+        const auto sizes = splitCommas (value ());
+        if (sizes.size () != 3)
+          throw std::invalid_argument ("--zoomout needs FIRST,LAST,STEP");
+        options.map.zoomout.initial_size = std::stoi (sizes[0]);
+        options.map.zoomout.final_size = std::stoi (sizes[1]);
+        options.map.zoomout.step = std::stoi (sizes[2]);
+      }
+      else if (a == "--zoomout-descriptors")
+        options.map.zoomout.descriptor_weight = std::stod (value ());
+      else if (a == "--zoomout-free")
+        options.map.zoomout.orthogonal = false;
+      else if (a == "--zoomout-samples")
+        options.map.zoomout.samples = std::stoi (value ());
       else if (a == "--quiet")
         options.progress = false;
       else if (a == "-h" || a == "--help")

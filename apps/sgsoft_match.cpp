@@ -1,7 +1,8 @@
 // sgsoft_match SRC TGT [--model FILE] [--map OUT.map] [--scores OUT.txt] [--colors OUTDIR]
-//              [--gt SRC.vts TGT.vts]
+//              [--gt SRC.vts TGT.vts] [--raw] [--zoomout F L S] [--left-right]
 // Dense correspondence between two shapes (meshes or point clouds): one network pass per
-// shape, then each source vertex goes to the target vertex with the most similar descriptor.
+// shape, then each source vertex goes to the target vertex with the most similar descriptor,
+// and the map is refined with the shapes' Laplacian eigenbases (ZoomOut; --raw skips it).
 //   --map     one line per source vertex: the 0-based index of its target vertex, nothing else
 //   --scores  one line per source vertex: the cosine similarity of that match
 //   --colors  OUTDIR/source.ply and OUTDIR/target.ply, the target coloured through the map
@@ -27,14 +28,15 @@ main (int argc, char** argv)
 {
   pcl::console::setVerbosityLevel (pcl::console::L_ERROR);
   const char* usage = "usage: sgsoft_match SRC TGT [--model FILE] [--map OUT.map] [--scores OUT.txt] [--colors OUTDIR]\n"
-                      "                    [--gt SRC.vts TGT.vts]\n";
+                      "                    [--gt SRC.vts TGT.vts] [--raw] [--zoomout F L S] [--left-right]\n";
   try
   {
-    const auto args = sgsoft_apps::parseArguments (
-        argc, argv, {{"--model", 1}, {"--map", 1}, {"--scores", 1}, {"--colors", 1}, {"--gt", 2}, {"--help", 0}});
+    auto arity = sgsoft_apps::mapOptionArity ();
+    arity.insert ({{"--model", 1}, {"--map", 1}, {"--scores", 1}, {"--colors", 1}, {"--gt", 2}, {"--help", 0}});
+    const auto args = sgsoft_apps::parseArguments (argc, argv, arity);
     if (args.has ("--help"))
     {
-      std::cout << usage;
+      std::cout << usage << sgsoft_apps::kMapOptionsUsage;
       return 0;
     }
     if (args.positional.size () != 2)
@@ -43,13 +45,19 @@ main (int argc, char** argv)
       return 2;
     }
     const auto model = sgsoft_apps::loadModelOrDefault (args.get ("--model"));
-    const auto m = sgsoft_apps::matchFiles (args.positional[0], args.positional[1], *model);
+    const auto m = sgsoft_apps::matchFiles (args.positional[0], args.positional[1], *model, sgsoft_apps::mapOptions (args),
+                                   args.has ("--colors") ? sgsoft_apps::Directions::Both : sgsoft_apps::Directions::Forward);
     std::cout << "source " << args.positional[0] << ": " << m.source.numVertices () << " vertices"
               << (m.source.isPointCloud () ? " (point cloud)" : "") << "\n"
               << "target " << args.positional[1] << ": " << m.target.numVertices () << " vertices"
               << (m.target.isPointCloud () ? " (point cloud)" : "") << "\n"
               << "time: load " << m.seconds_load << " s, descriptors " << m.seconds_describe << " s, matching "
-              << m.seconds_match << " s\n";
+              << m.seconds_match << " s, refinement " << m.seconds_refine << " s, left-right " << m.seconds_decision
+              << " s\n";
+    if (m.tried_alternative)
+      std::cout << "left-right decision: "
+                << (m.choice == MapChoice::Direct ? "direct map" : m.choice == MapChoice::Mirrored ? "mirrored map" : "combined map")
+                << " (orientation score " << m.orientation << ")\n";
 
     if (args.has ("--map"))
     {

@@ -19,13 +19,16 @@ int
 main (int argc, char** argv)
 {
   pcl::console::setVerbosityLevel (pcl::console::L_ERROR);
-  const char* usage = "usage: sgsoft_transfer_labels SRC SRC_LABELS TGT OUT_LABELS [--model FILE] [--colors OUT.ply]\n";
+  const char* usage = "usage: sgsoft_transfer_labels SRC SRC_LABELS TGT OUT_LABELS [--model FILE] [--colors OUT.ply]\n"
+                      "                              [--raw] [--zoomout F L S] [--left-right]\n";
   try
   {
-    const auto args = sgsoft_apps::parseArguments (argc, argv, {{"--model", 1}, {"--colors", 1}, {"--help", 0}});
+    auto arity = sgsoft_apps::mapOptionArity ();
+    arity.insert ({{"--model", 1}, {"--colors", 1}, {"--help", 0}});
+    const auto args = sgsoft_apps::parseArguments (argc, argv, arity);
     if (args.has ("--help"))
     {
-      std::cout << usage;
+      std::cout << usage << sgsoft_apps::kMapOptionsUsage;
       return 0;
     }
     if (args.positional.size () != 4)
@@ -36,7 +39,8 @@ main (int argc, char** argv)
     const std::string& labels_path = args.positional[1];
     const auto raw = readIntegerFile (labels_path, "labels");
     const auto model = sgsoft_apps::loadModelOrDefault (args.get ("--model"));
-    const auto m = sgsoft_apps::matchFiles (args.positional[0], args.positional[2], *model);
+    const auto m = sgsoft_apps::matchFiles (args.positional[0], args.positional[2], *model, sgsoft_apps::mapOptions (args),
+                                   sgsoft_apps::Directions::Backward);
     if (static_cast<int> (raw.size ()) != m.source.numVertices ())
       throw std::runtime_error (labels_path + ": " + std::to_string (raw.size ()) + " labels for a source with " +
                                 std::to_string (m.source.numVertices ()) + " vertices (one label per vertex is needed)");

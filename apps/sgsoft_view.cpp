@@ -45,15 +45,15 @@ main (int argc, char** argv)
 {
   pcl::console::setVerbosityLevel (pcl::console::L_ERROR);
   const char* usage = "usage: sgsoft_view SRC TGT [--model FILE | --map FILE] [--gt SRC.vts TGT.vts] [--lines N]\n"
-                      "                   [--screenshot OUT.png] [--size W H]\n";
+                      "                   [--screenshot OUT.png] [--size W H] [--raw] [--zoomout F L S] [--left-right]\n";
   try
   {
-    const auto args = sgsoft_apps::parseArguments (argc, argv,
-                                                   {{"--model", 1}, {"--map", 1}, {"--gt", 2}, {"--lines", 1},
-                                                    {"--screenshot", 1}, {"--size", 2}, {"--help", 0}});
+    auto arity = sgsoft_apps::mapOptionArity ();
+    arity.insert ({{"--model", 1}, {"--map", 1}, {"--gt", 2}, {"--lines", 1}, {"--screenshot", 1}, {"--size", 2}, {"--help", 0}});
+    const auto args = sgsoft_apps::parseArguments (argc, argv, arity);
     if (args.has ("--help"))
     {
-      std::cout << usage;
+      std::cout << usage << sgsoft_apps::kMapOptionsUsage;
       return 0;
     }
     if (args.positional.size () != 2 || (args.has ("--map") && args.has ("--model")))
@@ -84,7 +84,9 @@ main (int argc, char** argv)
       m.target_to_source = exactNearestNeighbours (target_points, mapped, DescriptorMetric::Euclidean).index;
     }
     else
-      m = sgsoft_apps::matchFiles (args.positional[0], args.positional[1], *sgsoft_apps::loadModelOrDefault (args.get ("--model")));
+      m = sgsoft_apps::matchFiles (args.positional[0], args.positional[1], *sgsoft_apps::loadModelOrDefault (args.get ("--model")),
+                                   sgsoft_apps::mapOptions (args),
+                                   sgsoft_apps::Directions::Both);
 
     std::vector<SceneShape> shapes (2);
     shapes[0].surface = m.source;

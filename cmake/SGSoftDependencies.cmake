@@ -10,6 +10,8 @@ find_package(OpenMP)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Torch REQUIRED)
 find_package(Threads REQUIRED)
+# The BLAS behind Debian's alternatives (OpenBLAS with libopenblas0-pthread): descriptor matching.
+find_package(BLAS REQUIRED)
 include(CGAL_Eigen3_support)
 if(NOT TARGET CGAL::Eigen3_support)
   message(FATAL_ERROR "CGAL's Eigen3 support is required by the heat method")

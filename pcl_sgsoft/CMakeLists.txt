@@ -15,8 +15,11 @@ add_library(pcl_sgsoft SHARED
   src/geodesics/farthest_point_sampling.cpp
   src/geodesics/grouping.cpp
   src/geodesics/centre_directions.cpp
+  src/blas_threads.cpp
   src/registration/descriptor_matching.cpp
   src/registration/map_orientation.cpp
+  src/registration/spectral_refinement.cpp
+  src/registration/dense_map.cpp
   src/registration/sgsoft_registration.cpp
   src/descriptors/laplacian.cpp
   src/descriptors/spectral_descriptors.cpp
@@ -62,7 +65,7 @@ target_link_libraries(pcl_sgsoft
   PRIVATE ${CMAKE_DL_LIBS}
   PUBLIC Eigen3::Eigen ${PCL_LIBRARIES}
   PRIVATE ${TORCH_LIBRARIES} CGAL::CGAL CGAL::Eigen3_support
-          VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::RenderingFreeType nlohmann_json::nlohmann_json Threads::Threads)
+          VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::RenderingFreeType nlohmann_json::nlohmann_json Threads::Threads BLAS::BLAS)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(pcl_sgsoft PRIVATE OpenMP::OpenMP_CXX)
 endif()

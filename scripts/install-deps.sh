@@ -11,6 +11,7 @@ packages=(
   libvtk9-dev         # visualisation (pulled by PCL too)
   libtorch-dev        # LibTorch 1.13 CPU
   libopenblas0-pthread # without it LibTorch uses reference BLAS (~6x slower)
+  libblas-dev         # cblas.h; the BLAS it links resolves to OpenBLAS through the alternatives
   libflann-dev libboost-all-dev
   nlohmann-json3-dev  # reports and model configuration
   libgtest-dev libgmock-dev googletest libbenchmark-dev

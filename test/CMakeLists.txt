@@ -21,6 +21,7 @@ set(SGSOFT_TESTS
   test_registration
   test_point_clouds
   test_handedness
+  test_map_refinement
 )
 foreach(name ${SGSOFT_TESTS})
   add_executable(${name} ${name}.cpp)

@@ -1,6 +1,7 @@
 #include <pcl_sgsoft/eval/descriptor_method.h>
 #include <pcl_sgsoft/eval/pcl_baselines.h>
 #include <pcl_sgsoft/eval/sgsoft_method.h>
+#include <pcl_sgsoft/descriptors/spectral_descriptors.h>
 #include <pcl_sgsoft/eval/spectral_methods.h>
 
 #include <map>
@@ -30,6 +31,16 @@ registry ()
 std::mutex registry_mutex;
 
 } // namespace
+
+ShapeDescription
+DescriptorMethod::describe (const Surface& surface, int basis_size) const
+{
+  ShapeDescription d;
+  d.descriptors = compute (surface);
+  if (basis_size > 0)
+    d.basis = unitAreaEigenpairs (surface, basis_size);
+  return d;
+}
 
 void
 registerDescriptorMethod (const std::string& name, Factory factory)

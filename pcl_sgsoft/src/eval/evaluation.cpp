@@ -35,10 +35,18 @@ secondsSince (Clock::time_point start)
 struct ShapeData
 {
   Surface surface;
-  DescriptorMatrix descriptors;
+  DescribedShape shape; // points at surface
+  std::function<DescriptorMatrix ()> mirrored;
+  DescriptorMatrix mirrored_descriptors; // computed on first need
   double descriptor_seconds = 0.0;
   std::vector<int> gt, sym_gt;
 };
+
+int
+basisSizeFor (const DenseMapOptions& o)
+{
+  return o.refine ? o.zoomout.final_size : 0;
+}
 
 /** The surface turned by a uniformly random rotation (a random unit quaternion). */
 Surface
@@ -126,16 +134,21 @@ evaluate (const DescriptorMethod& method, const BenchmarkDataset& dataset, const
     if (!info.sym_gt_path.empty ())
       d.sym_gt = readVts (info.sym_gt_path);
     const auto start = Clock::now ();
-    d.descriptors = method.compute (d.surface);
+    ShapeDescription description = method.describe (d.surface, basisSizeFor (options.map));
     d.descriptor_seconds = secondsSince (start);
-    if (d.descriptors.rows () != d.surface.numVertices ())
-      throw std::runtime_error (method.name () + " returned " + std::to_string (d.descriptors.rows ()) +
+    if (description.descriptors.rows () != d.surface.numVertices ())
+      throw std::runtime_error (method.name () + " returned " + std::to_string (description.descriptors.rows ()) +
                                 " descriptors for " + info.mesh_path + " with " +
                                 std::to_string (d.surface.numVertices ()) + " vertices");
-    return shapes.emplace (index, std::move (d)).first->second;
+    d.shape.descriptors = std::move (description.descriptors);
+    d.shape.basis = std::move (description.basis);
+    d.mirrored = std::move (description.mirrored);
+    ShapeData& stored = shapes.emplace (index, std::move (d)).first->second;
+    stored.shape.surface = &stored.surface;
+    return stored;
   };
 
-  std::vector<double> all_errors;
+  std::vector<double> all_errors, all_raw_errors;
   std::vector<PairResult> pair_results (pairs.size ());
   int current_target = -1;
   std::shared_ptr<const DistanceMatrix> target_distances;
@@ -159,46 +172,81 @@ evaluate (const DescriptorMethod& method, const BenchmarkDataset& dataset, const
       current_target = p.target;
     }
 
+    DenseMapOptions map_options = options.map;
+    map_options.metric = method.metric ();
+    MirroredDescriptors mirrored;
+    if (src.mirrored)
+      mirrored = [&src] {
+        if (src.mirrored_descriptors.rows () == 0)
+          src.mirrored_descriptors = src.mirrored ();
+        return src.mirrored_descriptors;
+      };
     const auto match_start = Clock::now ();
-    const auto nn = exactNearestNeighbours (src.descriptors, tgt.descriptors, method.metric ());
+    const DenseMap map = denseMap (src.shape, tgt.shape, map_options, mirrored);
     const double match_seconds = secondsSince (match_start);
 
     PairResult& r = pair_results[i];
     r.source = src_info.name;
     r.target = tgt_info.name;
     r.seconds = src.descriptor_seconds + tgt.descriptor_seconds + match_seconds;
-    const auto errors = geodesicErrors (*target_distances, target_sqrt_area, nn.index, src.gt, tgt.gt);
+    const auto errors = geodesicErrors (*target_distances, target_sqrt_area, map.source_to_target, src.gt, tgt.gt);
     r.mean_error = mean (errors);
+    const auto raw_errors = geodesicErrors (*target_distances, target_sqrt_area, map.raw, src.gt, tgt.gt);
+    r.raw_mean_error = mean (raw_errors);
+    all_raw_errors.insert (all_raw_errors.end (), raw_errors.begin (), raw_errors.end ());
+    r.orientation = map.orientation;
+    r.tried_alternative = map.tried_alternative;
+    r.choice = map.choice;
+    if (map.tried_alternative)
+    {
+      auto other = map.others.begin ();
+      for (int c = 0; c < 3; ++c)
+      {
+        const auto& candidate = c == static_cast<int> (map.choice) ? map.source_to_target : *other++;
+        r.candidate_mean_errors.push_back (
+            mean (geodesicErrors (*target_distances, target_sqrt_area, candidate, src.gt, tgt.gt)));
+      }
+    }
     all_errors.insert (all_errors.end (), errors.begin (), errors.end ());
     if (!src.sym_gt.empty ())
     {
-      r.sym_mean_error = mean (geodesicErrors (*target_distances, target_sqrt_area, nn.index, src.sym_gt, tgt.gt));
+      r.sym_mean_error =
+          mean (geodesicErrors (*target_distances, target_sqrt_area, map.source_to_target, src.sym_gt, tgt.gt));
       r.flipped = r.sym_mean_error < r.mean_error;
     }
     if (!options.save_maps_dir.empty ())
-      writeMap ((fs::path (options.save_maps_dir) / (r.source + "__" + r.target + ".map")).string (), nn.index);
+      writeMap ((fs::path (options.save_maps_dir) / (r.source + "__" + r.target + ".map")).string (),
+                map.source_to_target);
 
     ++done;
     if (options.progress)
     {
       const double elapsed = secondsSince (run_start);
-      std::cerr << "[" << done << "/" << pairs.size () << "] " << method.name () << " " << r.source << " -> "
-                << r.target << "  error x100 " << std::fixed << std::setprecision (2) << 100.0 * r.mean_error
-                << (r.flipped ? "  (flipped)" : "") << "  ETA "
-                << formatEta (elapsed / static_cast<double> (done) * static_cast<double> (pairs.size () - done))
-                << std::defaultfloat << "\n";
+      std::ostringstream line;
+      line << "[" << done << "/" << pairs.size () << "] " << method.name () << " " << r.source << " -> " << r.target
+           << "  error x100 " << std::fixed << std::setprecision (2) << 100.0 * r.mean_error;
+      if (options.map.refine)
+        line << "  raw " << 100.0 * r.raw_mean_error;
+      line << (r.choice == MapChoice::Mirrored ? "  (mirror chosen)" : "")
+           << (r.choice == MapChoice::Combined ? "  (combined chosen)" : "") << (r.flipped ? "  (flipped)" : "") << "  ETA "
+           << formatEta (elapsed / static_cast<double> (done) * static_cast<double> (pairs.size () - done));
+      std::cerr << line.str () << "\n";
     }
   }
 
   result.pairs = pair_results;
   result.mean_error = mean (all_errors);
   result.median_error = median (all_errors);
+  result.raw_mean_error = mean (all_raw_errors);
+  result.raw_median_error = median (all_raw_errors);
   result.curve = errorCurve (all_errors, result.thresholds);
   std::vector<double> seconds;
   int flipped = 0, with_sym = 0;
   for (const auto& r : result.pairs)
   {
     seconds.push_back (r.seconds);
+    result.mirrored_pairs += r.choice == MapChoice::Mirrored ? 1 : 0;
+    result.combined_pairs += r.choice == MapChoice::Combined ? 1 : 0;
     if (r.sym_mean_error >= 0)
     {
       ++with_sym;

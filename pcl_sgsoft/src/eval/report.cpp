@@ -42,6 +42,10 @@ writeJsonReport (const std::string& path, const std::vector<DatasetResult>& resu
     j["mean_error"] = r.mean_error;
     j["mean_error_x100"] = 100.0 * r.mean_error;
     j["median_error_x100"] = 100.0 * r.median_error;
+    j["raw_mean_error_x100"] = 100.0 * r.raw_mean_error;
+    j["raw_median_error_x100"] = 100.0 * r.raw_median_error;
+    j["mirrored_pairs"] = r.mirrored_pairs;
+    j["combined_pairs"] = r.combined_pairs;
     j["flip_rate"] = r.flip_rate >= 0 ? nlohmann::json (r.flip_rate) : nlohmann::json (nullptr);
     j["median_seconds_per_pair"] = r.median_seconds;
     j["mean_seconds_per_pair"] = r.mean_seconds;
@@ -53,6 +57,11 @@ writeJsonReport (const std::string& path, const std::vector<DatasetResult>& resu
                            {"mean_error", p.mean_error},
                            {"sym_mean_error", p.sym_mean_error >= 0 ? nlohmann::json (p.sym_mean_error) : nlohmann::json (nullptr)},
                            {"flipped", p.flipped},
+                           {"raw_mean_error", p.raw_mean_error},
+                           {"orientation", p.orientation},
+                           {"tried_alternative", p.tried_alternative},
+                           {"choice", p.choice == MapChoice::Direct ? "direct" : p.choice == MapChoice::Mirrored ? "mirrored" : "combined"},
+                           {"candidate_mean_errors", p.candidate_mean_errors},
                            {"seconds", p.seconds}});
     j["per_pair"] = per_pair;
     doc["results"].push_back (j);
@@ -67,13 +76,14 @@ std::string
 markdownTable (const std::vector<DatasetResult>& results)
 {
   std::ostringstream s;
-  s << "| dataset | method | pairs | mean error x100 | median x100 | flip rate | time/pair (s, median) |\n"
-    << "|---|---|---:|---:|---:|---:|---:|\n";
+  s << "| dataset | method | pairs | mean error x100 | median x100 | raw mean | raw median | flip rate | time/pair (s, median) |\n"
+    << "|---|---|---:|---:|---:|---:|---:|---:|---:|\n";
   s << std::fixed;
   for (const auto& r : results)
   {
     s << "| " << r.dataset << " | " << r.method << " | " << r.pairs.size () << " | " << std::setprecision (2)
-      << 100.0 * r.mean_error << " | " << 100.0 * r.median_error << " | ";
+      << 100.0 * r.mean_error << " | " << 100.0 * r.median_error << " | " << 100.0 * r.raw_mean_error << " | "
+      << 100.0 * r.raw_median_error << " | ";
     if (r.flip_rate >= 0)
       s << std::setprecision (1) << 100.0 * r.flip_rate << "%";
     else

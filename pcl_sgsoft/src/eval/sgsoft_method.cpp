@@ -1,4 +1,6 @@
+#include <pcl_sgsoft/descriptors/spectral_descriptors.h>
 #include <pcl_sgsoft/eval/sgsoft_method.h>
+#include <pcl_sgsoft/model/shape_inputs.h>
 
 #include <cstdlib>
 #include <dlfcn.h>
@@ -33,6 +35,24 @@ defaultModelPath ()
 SGSoftMethod::SGSoftMethod (const MethodOptions& options)
   : model_ (SGSoftModel::load (options.model_path.empty () ? defaultModelPath () : options.model_path))
 {}
+
+ShapeDescription
+SGSoftMethod::describe (const Surface& surface, int basis_size) const
+{
+  auto inputs = std::make_shared<ShapeInputs> (computeShapeInputs (surface, model_->config ().inputs));
+  ShapeDescription d;
+  d.descriptors = model_->describe (*inputs);
+  if (basis_size > 0)
+    d.basis = basis_size <= inputs->eigenpairs.vectors.cols () ? inputs->eigenpairs
+                                                               : unitAreaEigenpairs (surface, basis_size);
+  inputs->eigenpairs = Eigenpairs (); // the closure below needs only the network inputs
+  d.mirrored = [model = model_, inputs] {
+    ShapeInputs mirrored = *inputs;
+    mirrorShapeInputs (model->config ().inputs, mirrored);
+    return model->describe (mirrored);
+  };
+  return d;
+}
 
 } // namespace sgsoft
 } // namespace pcl

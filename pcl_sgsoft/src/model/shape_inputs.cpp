@@ -80,9 +80,10 @@ inputsOfReferencedVertices (const Surface& surface, const ShapeInputOptions& o, 
 
   // The geodesic stage and the spectral + local stage are independent: they run side by side.
   DescriptorMatrix hks, wks, local;
+  Eigenpairs eig;
   auto spectral_and_local = std::async (std::launch::async, [&] {
     auto start = std::chrono::steady_clock::now ();
-    const Eigenpairs eig = smallestEigenpairs (surfaceLaplacian (unit), o.spectral.eigenpairs);
+    eig = smallestEigenpairs (surfaceLaplacian (unit), o.spectral.eigenpairs);
     hks = heatKernelSignature (eig, o.spectral).array ().max (1e-12f).log ().matrix ();
     wks = waveKernelSignature (eig, o.spectral).array ().max (1e-12f).log ().matrix ();
     t.spectral = secondsSince (start);
@@ -113,6 +114,7 @@ inputsOfReferencedVertices (const Surface& surface, const ShapeInputOptions& o, 
 
   in.features.resize (n, hks.cols () + wks.cols () + local.cols ());
   in.features << hks, wks, local;
+  in.eigenpairs = std::move (eig);
   completeShapeInputs (unit, o, in);
   if (timings)
     *timings = t;
@@ -155,6 +157,9 @@ computeShapeInputs (const Surface& surface, const ShapeInputOptions& o, ShapeInp
 
   ShapeInputs in;
   in.features.resize (n, part.features.cols ());
+  in.eigenpairs.values = part.eigenpairs.values;
+  in.eigenpairs.vectors.resize (n, part.eigenpairs.vectors.cols ());
+  in.eigenpairs.mass = Eigen::VectorXd::Zero (n);
   in.ungroup.centres.resize (n, part.ungroup.centres.cols ());
   in.ungroup.weights.resize (n, part.ungroup.weights.cols ());
   int row = 0; // row of `part` for vertex i: its own, or its nearest mesh vertex's
@@ -165,6 +170,9 @@ computeShapeInputs (const Surface& surface, const ShapeInputOptions& o, ShapeInp
     else
       (faces_only.vertices.rowwise () - surface.vertices.row (i)).rowwise ().squaredNorm ().minCoeff (&row);
     in.features.row (i) = part.features.row (row);
+    in.eigenpairs.vectors.row (i) = part.eigenpairs.vectors.row (row);
+    if (on_face[static_cast<std::size_t> (i)])
+      in.eigenpairs.mass[i] = part.eigenpairs.mass[row];
     in.ungroup.centres.row (i) = part.ungroup.centres.row (row);
     in.ungroup.weights.row (i) = part.ungroup.weights.row (row);
   }

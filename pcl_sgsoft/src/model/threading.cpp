@@ -2,7 +2,7 @@
 
 #include <torch/torch.h>
 
-#include <dlfcn.h>
+#include "../blas_threads.h"
 
 namespace pcl {
 namespace sgsoft {
@@ -11,10 +11,8 @@ void
 configureThreads (int threads)
 {
   torch::set_num_threads (threads);
-  // Looked up at run time: the BLAS behind LibTorch is chosen by Debian's alternatives.
-  using SetThreads = void (*) (int);
-  if (auto set = reinterpret_cast<SetThreads> (dlsym (RTLD_DEFAULT, "openblas_set_num_threads")))
-    set (1);
+  static ScopedBlasThreads one_blas_thread (1); // for the rest of the process, outside the searches
+  (void) one_blas_thread;
 }
 
 } // namespace sgsoft

@@ -1,5 +1,9 @@
 #include <pcl_sgsoft/registration/descriptor_matching.h>
 
+#include "../blas_threads.h"
+
+#include <cblas.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -8,6 +12,22 @@
 
 namespace pcl {
 namespace sgsoft {
+namespace {
+
+/** The largest value of \a row and its first index. Eigen's maxCoeff (&index) is a scalar loop;
+ * the plain maximum is vectorised, and finding it again is a short scan. */
+template <typename Row> float
+bestIndex (const Row& row, Eigen::Index& index)
+{
+  const float largest = row.maxCoeff ();
+  const float* begin = row.data ();
+  index = std::find (begin, begin + row.size (), largest) - begin;
+  if (index == row.size ()) // a NaN somewhere: let Eigen decide as before
+    return row.maxCoeff (&index);
+  return largest;
+}
+
+} // namespace
 
 NearestNeighbours
 exactNearestNeighbours (const DescriptorMatrix& query, const DescriptorMatrix& reference, DescriptorMetric metric,
@@ -30,28 +50,38 @@ exactNearestNeighbours (const DescriptorMatrix& query, const DescriptorMatrix& r
     qry.rowwise ().normalize ();
   }
   const Eigen::RowVectorXf ref_sq = ref.rowwise ().squaredNorm ().transpose ();
+  Eigen::RowVectorXf distances;
 
   NearestNeighbours out;
   out.index.resize (static_cast<std::size_t> (query.rows ()));
   out.score.resize (static_cast<std::size_t> (query.rows ()));
   if (with_second_best)
     out.second_score.resize (static_cast<std::size_t> (query.rows ()));
-  Eigen::MatrixXf products;
+  // Row-major so that a row of a block is contiguous; each block is one BLAS sgemm (OpenBLAS
+  // through Debian's alternatives), several times faster than Eigen's generic kernel.
+  Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> products;
+  const int leading = std::max (1, static_cast<int> (ref.cols ())); // BLAS wants >= 1 even for 0 columns
+  const ScopedBlasThreads all_cores (availableCores ());
   for (Eigen::Index start = 0; start < qry.rows (); start += block_rows)
   {
     const Eigen::Index rows = std::min<Eigen::Index> (block_rows, qry.rows () - start);
-    products.noalias () = qry.middleRows (start, rows) * ref.transpose ();
+    products.resize (rows, ref.rows ());
+    cblas_sgemm (CblasRowMajor, CblasNoTrans, CblasTrans, static_cast<int> (rows), static_cast<int> (ref.rows ()),
+                 static_cast<int> (ref.cols ()), 1.0f, qry.data () + start * qry.cols (), leading,
+                 ref.data (), leading, 0.0f, products.data (), static_cast<int> (ref.rows ()));
     for (Eigen::Index r = 0; r < rows; ++r)
     {
       Eigen::Index best;
       const auto i = static_cast<std::size_t> (start + r);
       if (metric == DescriptorMetric::Cosine)
-      {
-        out.score[i] = products.row (r).maxCoeff (&best);
-      }
+        out.score[i] = bestIndex (products.row (r), best);
       else
       {
-        (ref_sq - 2.0f * products.row (r)).minCoeff (&best);
+        distances = ref_sq - 2.0f * products.row (r);
+        const float smallest = distances.minCoeff (); // vectorised; the index is found below
+        best = std::find (distances.data (), distances.data () + distances.size (), smallest) - distances.data ();
+        if (best == distances.size ())
+          distances.minCoeff (&best);
         out.score[i] = (qry.row (start + r) - ref.row (best)).squaredNorm ();
       }
       out.index[i] = static_cast<int> (best);

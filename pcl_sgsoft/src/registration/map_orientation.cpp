@@ -30,8 +30,10 @@ winding (const Surface& s, const Normals& normals, int a, int b, int c)
 
 } // namespace
 
-MapOrientation
-mapOrientation (const Surface& source, const Surface& target, const std::vector<int>& map)
+namespace {
+
+void
+checkMap (const Surface& source, const Surface& target, const std::vector<int>& map)
 {
   if (static_cast<int> (map.size ()) != source.numVertices ())
     throw std::invalid_argument ("mapOrientation: the map has " + std::to_string (map.size ()) + " entries for " +
@@ -40,11 +42,17 @@ mapOrientation (const Surface& source, const Surface& target, const std::vector<
     if (v < 0 || v >= target.numVertices ())
       throw std::invalid_argument ("mapOrientation: the map names target vertex " + std::to_string (v) + " of " +
                                    std::to_string (target.numVertices ()));
+}
+
+/** Calls \a vote (a, b, c, kept) for every source triangle whose winding can be judged. */
+template <typename Vote> void
+forEachTriangleVote (const Surface& source, const Surface& target, const std::vector<int>& map, Vote vote)
+{
+  checkMap (source, target, map);
   // A cloud's umbrella triangles are wound either way; each is judged against its own winding.
   const Surface triangles = source.isPointCloud () ? localTriangulation (source) : source;
   const Normals source_normals = outwardNormals (source), target_normals = outwardNormals (target);
   const int faces = triangles.numFaces ();
-  MapOrientation result;
   for (int f = 0; f < faces; ++f)
   {
     const int a = triangles.faces (f, 0), b = triangles.faces (f, 1), c = triangles.faces (f, 2);
@@ -56,9 +64,32 @@ mapOrientation (const Surface& source, const Surface& target, const std::vector<
     const double after = winding (target, target_normals, ia, ib, ic);
     if (before == 0.0 || after == 0.0)
       continue;
-    ((before > 0) == (after > 0) ? result.kept : result.reversed) += 1;
+    vote (a, b, c, (before > 0) == (after > 0));
   }
+}
+
+} // namespace
+
+MapOrientation
+mapOrientation (const Surface& source, const Surface& target, const std::vector<int>& map)
+{
+  MapOrientation result;
+  forEachTriangleVote (source, target, map, [&] (int, int, int, bool kept) { (kept ? result.kept : result.reversed) += 1; });
   return result;
+}
+
+Eigen::VectorXd
+vertexOrientation (const Surface& source, const Surface& target, const std::vector<int>& map)
+{
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero (source.numVertices ()), count = sum;
+  forEachTriangleVote (source, target, map, [&] (int a, int b, int c, bool kept) {
+    for (int v : {a, b, c})
+    {
+      sum[v] += kept ? 1.0 : -1.0;
+      count[v] += 1.0;
+    }
+  });
+  return (count.array () > 0).select (sum.array () / count.array ().max (1.0), 0.0).matrix ();
 }
 
 } // namespace sgsoft

@@ -4,6 +4,7 @@
  */
 #pragma once
 
+#include <pcl_sgsoft/descriptors/laplacian.h>
 #include <pcl_sgsoft/mesh/surface.h>
 #include <pcl_sgsoft/registration/descriptor_matching.h>
 
@@ -23,6 +24,15 @@ struct MethodOptions
   int threads = 2;
 };
 
+/** \brief A shape's descriptors with what map refinement and the left-right decision use. */
+struct ShapeDescription
+{
+  DescriptorMatrix descriptors;
+  Eigenpairs basis; ///< unit-area Laplacian eigenpairs; empty unless asked for
+  /** Descriptors of the shape's mirror image (computed on call); empty for methods that cannot. */
+  std::function<DescriptorMatrix ()> mirrored;
+};
+
 /** \brief Per-vertex descriptors; correspondences are their nearest neighbours.
  * Each shape is described on its own, so descriptors are computed once per shape. */
 class DescriptorMethod
@@ -38,6 +48,11 @@ public:
   /** \brief One descriptor row per vertex of \a surface (in its own coordinates). */
   virtual DescriptorMatrix
   compute (const Surface& surface) const = 0;
+
+  /** \brief compute(), and the first \a basis_size unit-area Laplacian eigenpairs when it is
+   * above 0 (methods that compute them anyway hand theirs over). */
+  virtual ShapeDescription
+  describe (const Surface& surface, int basis_size) const;
 
   /** \brief How descriptors are compared. */
   virtual DescriptorMetric

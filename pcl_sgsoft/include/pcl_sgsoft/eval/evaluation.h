@@ -6,6 +6,7 @@
 
 #include <pcl_sgsoft/eval/benchmark_dataset.h>
 #include <pcl_sgsoft/eval/descriptor_method.h>
+#include <pcl_sgsoft/registration/dense_map.h>
 
 #include <string>
 #include <vector>
@@ -25,6 +26,17 @@ struct EvaluationOptions
   /** When not 0: every shape is turned by its own random rotation (seeded by this value and the
    * shape's name) before the method sees it, to measure dependence on orientation. */
   std::uint64_t random_rotation_seed = 0;
+  /** What follows the nearest neighbours. Here the default is the plain map (no refinement, no
+   * left-right decision); the left-right decision is made only for methods that describe
+   * mirror images (see ShapeDescription::mirrored). */
+  DenseMapOptions map = plainMapOptions ();
+  static DenseMapOptions
+  plainMapOptions ()
+  {
+    DenseMapOptions o;
+    o.refine = false;
+    return o;
+  }
 };
 
 /** \brief One evaluated pair. */
@@ -34,6 +46,12 @@ struct PairResult
   double mean_error = 0.0;     ///< in units of sqrt(target area)
   double sym_mean_error = -1;  ///< against the mirrored ground truth; -1 when there is none
   bool flipped = false;        ///< closer to the mirrored ground truth than to the direct one
+  double raw_mean_error = 0.0; ///< of the nearest-neighbour map, before refinement and decision
+  double orientation = 0.0;    ///< mapOrientation() score of the map (0 when not computed)
+  bool tried_alternative = false; ///< the left-right decision also made the mirrored and combined maps
+  MapChoice choice = MapChoice::Direct; ///< ... and returned this one
+  /** When tried: the error of each candidate (direct, mirrored, combined), for studying the decision. */
+  std::vector<double> candidate_mean_errors;
   double seconds = 0.0;        ///< descriptors of both shapes + matching
 };
 
@@ -44,6 +62,9 @@ struct DatasetResult
   std::vector<PairResult> pairs;
   double mean_error = 0.0;   ///< mean over all correspondences of all pairs (x1, not x100)
   double median_error = 0.0; ///< median over all correspondences
+  double raw_mean_error = 0.0, raw_median_error = 0.0; ///< the same for the nearest-neighbour maps
+  int mirrored_pairs = 0;    ///< pairs for which the left-right decision chose the mirrored map
+  int combined_pairs = 0;    ///< ... or the region-by-region combination
   std::vector<double> thresholds, curve;
   double flip_rate = -1;     ///< fraction of pairs flipped; -1 without mirrored ground truth
   double median_seconds = 0.0, mean_seconds = 0.0;

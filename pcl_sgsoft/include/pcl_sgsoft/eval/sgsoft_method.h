@@ -30,6 +30,10 @@ public:
   {
     return model_->describe (surface);
   }
+  /** The network's inputs keep the eigenpairs, so a basis of at most as many costs nothing;
+   * the mirrored descriptors are one more forward pass over the mirrored inputs. */
+  ShapeDescription
+  describe (const Surface& surface, int basis_size) const override;
   DescriptorMetric
   metric () const override
   {

@@ -4,6 +4,7 @@
  */
 #pragma once
 
+#include <pcl_sgsoft/descriptors/laplacian.h>
 #include <pcl_sgsoft/model/sgsoft_model.h>
 #include <pcl_sgsoft/point_types.h>
 
@@ -69,6 +70,15 @@ public:
     return surface_descriptors_;
   }
 
+  /** \brief Laplacian eigenpairs of the search surface from the last compute() (those the
+   * network's spectral inputs come from), one row per search-surface vertex: for map refinement
+   * (CorrespondenceEstimationSGSoft::setSourceBasis, sgsoft::zoomOut). */
+  const sgsoft::Eigenpairs&
+  getSpectralBasis () const
+  {
+    return spectral_basis_;
+  }
+
 protected:
   bool
   initCompute () override;
@@ -81,6 +91,7 @@ private:
   std::vector<pcl::Vertices> polygons_;
   typename PointCloudIn::Ptr mesh_cloud_;
   sgsoft::DescriptorMatrix surface_descriptors_;
+  sgsoft::Eigenpairs spectral_basis_;
 };
 
 } // namespace pcl

@@ -52,6 +52,10 @@ struct ShapeInputs
   UngroupingWeights ungroup;       ///< N x k centres and weights
   DistanceMatrix centre_distances; ///< G x G
   CentreDirections centre_directions; ///< G x G each when the options ask for them, else empty
+  /** The Laplacian eigenpairs of the unit-area surface the spectral channels come from, kept for
+   * map refinement (zoomOut()). Isolated vertices take their nearest mesh vertex's row and no mass.
+   * Not stored by saveShapeInputs(). */
+  Eigenpairs eigenpairs;
   int numVertices () const { return static_cast<int> (features.rows ()); }
 };
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <pcl_sgsoft/point_types.h>
+#include <pcl_sgsoft/registration/spectral_refinement.h>
 
 #include <pcl/registration/correspondence_estimation.h>
 
@@ -20,6 +21,12 @@ namespace registration {
  * example from pcl::SGSoftFeatureEstimation. Each pcl::Correspondence gets
  * distance = 1 - cosine similarity (0 = identical descriptors, 2 = opposite), and
  * max_distance in determineCorrespondences() is a bound on that value.
+ *
+ * With setRefinement() and both shapes' Laplacian eigenpairs (setSourceBasis / setTargetBasis,
+ * for example SGSoftFeatureEstimation::getSpectralBasis()), determineCorrespondences() refines
+ * the nearest-neighbour map by sgsoft::zoomOut() before returning it; distances stay
+ * 1 - the cosine similarity of the refined pairs. Refinement needs every point of both clouds
+ * (no indices), since the map is refined as a whole.
  */
 template <typename PointSource, typename PointTarget, typename FeatureT = pcl::SGSoftSignature64, typename Scalar = float>
 class CorrespondenceEstimationSGSoft : public CorrespondenceEstimationBase<PointSource, PointTarget, Scalar>
@@ -44,6 +51,26 @@ public:
   {
     target_features_ = features;
   }
+  /** \brief Laplacian eigenpairs of the source surface, one row per source point. */
+  void
+  setSourceBasis (const sgsoft::Eigenpairs& basis)
+  {
+    source_basis_ = basis;
+  }
+  /** \brief Laplacian eigenpairs of the target surface, one row per target point. */
+  void
+  setTargetBasis (const sgsoft::Eigenpairs& basis)
+  {
+    target_basis_ = basis;
+  }
+  /** \brief Refine the map of determineCorrespondences() by ZoomOut with \a options (off by default). */
+  void
+  setRefinement (bool refine, const sgsoft::ZoomOutOptions& options = sgsoft::ZoomOutOptions ())
+  {
+    refine_ = refine;
+    zoomout_ = options;
+  }
+
   /** \brief Source rows per matrix product (memory is block_rows x target size floats). */
   void
   setBlockRows (int rows)
@@ -73,7 +100,14 @@ private:
   bool
   prepare (bool reciprocal);
 
+  /** The refined map of every source point, or false (with PCL_ERROR) when it cannot be made. */
+  bool
+  refineMap (std::vector<int>& map) const;
+
   FeatureCloudConstPtr source_features_, target_features_;
+  sgsoft::Eigenpairs source_basis_, target_basis_;
+  bool refine_ = false;
+  sgsoft::ZoomOutOptions zoomout_;
   int block_rows_ = 1024;
   std::vector<int> source_rows_, target_rows_; // cloud index of each matrix row
   Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> source_matrix_, target_matrix_;

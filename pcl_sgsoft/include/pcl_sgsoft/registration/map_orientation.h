@@ -35,5 +35,11 @@ struct MapOrientation
 MapOrientation
 mapOrientation (const Surface& source, const Surface& target, const std::vector<int>& map);
 
+/** \brief The same votes per source vertex: the mean over the triangles at each vertex of +1 (kept)
+ * or -1 (reversed); 0 where no triangle could be judged. Where a map swaps left and right on a
+ * part of the body only, these say which part. */
+Eigen::VectorXd
+vertexOrientation (const Surface& source, const Surface& target, const std::vector<int>& map);
+
 } // namespace sgsoft
 } // namespace pcl

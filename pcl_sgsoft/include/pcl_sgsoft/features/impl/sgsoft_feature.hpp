@@ -8,6 +8,7 @@
 #include <pcl_sgsoft/features/sgsoft_feature.h>
 #include <pcl_sgsoft/mesh/pcl_conversions.h>
 #include <pcl_sgsoft/mesh/surface_validation.h>
+#include <pcl_sgsoft/model/shape_inputs.h>
 
 #include <pcl/conversions.h>
 #include <pcl/kdtree/kdtree_flann.h>
@@ -73,7 +74,9 @@ SGSoftFeatureEstimation<PointInT, PointOutT>::computeFeature (PointCloudOut& out
   sgsoft::Surface surface = polygons_.empty () ? sgsoft::fromPointCloud (*this->surface_, "search surface")
                                                : sgsoft::fromPointCloud (*this->surface_, polygons_, "search surface");
   sgsoft::validateSurface (surface);
-  surface_descriptors_ = getModel ()->describe (surface);
+  sgsoft::ShapeInputs inputs = sgsoft::computeShapeInputs (surface, getModel ()->config ().inputs);
+  surface_descriptors_ = getModel ()->describe (inputs);
+  spectral_basis_ = std::move (inputs.eigenpairs);
 
   // Input points that are surface vertices map to themselves; others to their nearest vertex.
   std::vector<int> vertex (this->indices_->size ());

@@ -55,6 +55,31 @@ CorrespondenceEstimationSGSoft<PointSource, PointTarget, FeatureT, Scalar>::prep
   return true;
 }
 
+template <typename PointSource, typename PointTarget, typename FeatureT, typename Scalar> bool
+CorrespondenceEstimationSGSoft<PointSource, PointTarget, FeatureT, Scalar>::refineMap (std::vector<int>& map) const
+{
+  const char* name = this->getClassName ().c_str ();
+  if (this->indices_ && this->indices_->size () != this->input_->size ())
+  {
+    PCL_ERROR ("[pcl::registration::%s] Refinement maps every source point: clear the source indices.\n", name);
+    return false;
+  }
+  if (static_cast<std::size_t> (source_basis_.vectors.rows ()) != source_rows_.size () ||
+      static_cast<std::size_t> (target_basis_.vectors.rows ()) != target_rows_.size ())
+  {
+    PCL_ERROR ("[pcl::registration::%s] Refinement needs the eigenpairs of every source and target point "
+               "(setSourceBasis / setTargetBasis): %ld and %ld rows for %zu and %zu points.\n",
+               name, static_cast<long> (source_basis_.vectors.rows ()), static_cast<long> (target_basis_.vectors.rows ()),
+               source_rows_.size (), target_rows_.size ());
+    return false;
+  }
+  sgsoft::ZoomOutOptions z = zoomout_;
+  z.final_size = std::min<int> (z.final_size, static_cast<int> (std::min (source_basis_.vectors.cols (), target_basis_.vectors.cols ())));
+  z.initial_size = std::min (z.initial_size, z.final_size);
+  map = sgsoft::zoomOut (source_basis_, target_basis_, map, z, &source_matrix_, &target_matrix_);
+  return true;
+}
+
 template <typename PointSource, typename PointTarget, typename FeatureT, typename Scalar> void
 CorrespondenceEstimationSGSoft<PointSource, PointTarget, FeatureT, Scalar>::determineCorrespondences (
     pcl::Correspondences& correspondences, double max_distance)
@@ -62,7 +87,16 @@ CorrespondenceEstimationSGSoft<PointSource, PointTarget, FeatureT, Scalar>::dete
   correspondences.clear ();
   if (!prepare (false))
     return;
-  const auto nn = sgsoft::exactNearestNeighbours (source_matrix_, target_matrix_, sgsoft::DescriptorMetric::Cosine, block_rows_);
+  auto nn = sgsoft::exactNearestNeighbours (source_matrix_, target_matrix_, sgsoft::DescriptorMetric::Cosine, block_rows_);
+  if (refine_)
+  {
+    if (!refineMap (nn.index))
+      return;
+    for (std::size_t r = 0; r < source_rows_.size (); ++r) // the similarity of each refined pair
+      nn.score[r] = source_matrix_.row (static_cast<Eigen::Index> (r))
+                        .dot (target_matrix_.row (nn.index[r]).normalized ()) /
+                    std::max (1e-12f, source_matrix_.row (static_cast<Eigen::Index> (r)).norm ());
+  }
   correspondences.reserve (source_rows_.size ());
   for (std::size_t r = 0; r < source_rows_.size (); ++r)
   {

@@ -1,0 +1,46 @@
+// How many threads OpenBLAS (when it is the BLAS behind Debian's alternatives) may use.
+#pragma once
+
+namespace pcl {
+namespace sgsoft {
+
+/** Sets OpenBLAS to \a threads for this object's lifetime and restores the previous count after;
+ * does nothing when the BLAS is not OpenBLAS. Torch's OpenMP workers spin while OpenBLAS runs
+ * threads of its own, so the network runs with one BLAS thread (configureThreads()); the
+ * descriptor and spectral searches run outside the network and use every core. The count is
+ * process-wide: concurrent searches share it. */
+class ScopedBlasThreads
+{
+public:
+  explicit ScopedBlasThreads (int threads);
+  ~ScopedBlasThreads ();
+  ScopedBlasThreads (const ScopedBlasThreads&) = delete;
+  ScopedBlasThreads& operator= (const ScopedBlasThreads&) = delete;
+
+private:
+  int previous_ = -1;
+};
+
+/** For nearest-neighbour searches and map refinement: OpenBLAS on every core and Eigen's own
+ * products on one thread, restored after. Eigen parallelises its small products with OpenMP,
+ * whose threads then spin beside OpenBLAS's: measured 0.25 s for one ZoomOut of a 5k pair with
+ * both, 0.12 s with Eigen on one thread. */
+class ScopedSearchThreads
+{
+public:
+  ScopedSearchThreads ();
+  ~ScopedSearchThreads ();
+  ScopedSearchThreads (const ScopedSearchThreads&) = delete;
+  ScopedSearchThreads& operator= (const ScopedSearchThreads&) = delete;
+
+private:
+  ScopedBlasThreads blas_;
+  int eigen_threads_;
+};
+
+/** The cores this process may run on. */
+int
+availableCores ();
+
+} // namespace sgsoft
+} // namespace pcl

@@ -1,0 +1,126 @@
+#include "../blas_threads.h"
+
+#include <pcl_sgsoft/registration/dense_map.h>
+#include <pcl_sgsoft/registration/map_orientation.h>
+
+#include <chrono>
+#include <stdexcept>
+
+namespace pcl {
+namespace sgsoft {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double
+secondsSince (Clock::time_point t)
+{
+  return std::chrono::duration<double> (Clock::now () - t).count ();
+}
+
+std::vector<int>
+refined (const DescribedShape& source, const DescribedShape& target, const std::vector<int>& map,
+         const DenseMapOptions& o, const DescriptorMatrix& source_descriptors)
+{
+  if (!o.refine)
+    return map;
+  if (source.basis.vectors.rows () != source.descriptors.rows () ||
+      target.basis.vectors.rows () != target.descriptors.rows ())
+    throw std::invalid_argument ("denseMap: refinement needs a Laplacian basis of every vertex of both shapes");
+  ZoomOutOptions z = o.zoomout;
+  const int available = static_cast<int> (std::min (source.basis.vectors.cols (), target.basis.vectors.cols ()));
+  z.final_size = std::min (z.final_size, available);
+  z.initial_size = std::min (z.initial_size, z.final_size);
+  // The descriptor guide is weighted for unit descriptors; histogram descriptors (FPFH, SHOT)
+  // are refined by the spectral embedding alone.
+  if (o.metric != DescriptorMetric::Cosine)
+    return zoomOut (source.basis, target.basis, map, z);
+  return zoomOut (source.basis, target.basis, map, z, &source_descriptors, &target.descriptors);
+}
+
+/** \a f low-passed through the first \a k eigenfunctions: Phi_k Phi_k^T M f. */
+Eigen::VectorXd
+lowPass (const Eigenpairs& basis, const Eigen::VectorXd& f, int k)
+{
+  k = std::min<int> (k, static_cast<int> (basis.vectors.cols ()));
+  const auto phi = basis.vectors.leftCols (k);
+  return phi * (phi.transpose () * basis.mass.cwiseProduct (f));
+}
+
+/** Each source vertex's match from \a a or \a b, whichever keeps orientation better around it. */
+std::vector<int>
+combinedByRegion (const DescribedShape& source, const DescribedShape& target, const std::vector<int>& a,
+                  const std::vector<int>& b, int region_basis)
+{
+  const Eigen::VectorXd votes_a = lowPass (source.basis, vertexOrientation (*source.surface, *target.surface, a), region_basis);
+  const Eigen::VectorXd votes_b = lowPass (source.basis, vertexOrientation (*source.surface, *target.surface, b), region_basis);
+  std::vector<int> out (a.size ());
+  for (std::size_t x = 0; x < a.size (); ++x)
+    out[x] = votes_a[static_cast<Eigen::Index> (x)] >= votes_b[static_cast<Eigen::Index> (x)] ? a[x] : b[x];
+  return out;
+}
+
+} // namespace
+
+DenseMap
+denseMap (const DescribedShape& source, const DescribedShape& target, const DenseMapOptions& o,
+          const MirroredDescriptors& mirrored)
+{
+  const ScopedSearchThreads threads; // once for all the searches below
+  DenseMap out;
+  auto t = Clock::now ();
+  out.raw = exactNearestNeighbours (source.descriptors, target.descriptors, o.metric).index;
+  out.seconds_search = secondsSince (t);
+  t = Clock::now ();
+  out.source_to_target = refined (source, target, out.raw, o, source.descriptors);
+  out.seconds_refine = secondsSince (t);
+  if (!source.surface || !target.surface || !o.left_right || !mirrored)
+    return out;
+  t = Clock::now ();
+  struct Timer
+  {
+    DenseMap& out;
+    Clock::time_point start;
+    ~Timer () { out.seconds_decision = secondsSince (start); }
+  } timer{out, t};
+  out.orientation = out.direct_orientation = mapOrientation (*source.surface, *target.surface, out.source_to_target).score ();
+  if (o.min_orientation < 1.0 && out.orientation >= o.min_orientation)
+    return out;
+  const DescriptorMatrix mirror = mirrored ();
+  if (mirror.rows () != source.descriptors.rows () || source.basis.vectors.rows () != source.descriptors.rows ())
+    return out; // no mirrored descriptors or no basis to be had: keep the map
+  out.tried_alternative = true;
+
+  std::vector<int> flipped =
+      refined (source, target, exactNearestNeighbours (mirror, target.descriptors, o.metric).index, o, mirror);
+  std::vector<int> combined =
+      refined (source, target, combinedByRegion (source, target, out.source_to_target, flipped, o.region_basis), o,
+               source.descriptors);
+  std::vector<int> direct = std::move (out.source_to_target);
+  const double flipped_score = mapOrientation (*source.surface, *target.surface, flipped).score ();
+  const double combined_score = mapOrientation (*source.surface, *target.surface, combined).score ();
+
+  out.choice = MapChoice::Direct;
+  double best = out.direct_orientation;
+  if (flipped_score > best)
+  {
+    out.choice = MapChoice::Mirrored;
+    best = flipped_score;
+  }
+  if (combined_score > best)
+  {
+    out.choice = MapChoice::Combined;
+    best = combined_score;
+  }
+  out.orientation = best;
+  std::vector<int>* candidates[] = {&direct, &flipped, &combined};
+  for (int c = 0; c < 3; ++c)
+    if (c == static_cast<int> (out.choice))
+      out.source_to_target = std::move (*candidates[c]);
+    else
+      out.others.push_back (std::move (*candidates[c]));
+  return out;
+}
+
+} // namespace sgsoft
+} // namespace pcl

@@ -1,0 +1,313 @@
+// Map refinement (ZoomOut), per-vertex orientation, the left-right decision of denseMap(), and
+// refinement inside pcl::registration::CorrespondenceEstimationSGSoft.
+#include "support/test_shapes.h"
+
+#include <pcl_sgsoft/descriptors/spectral_descriptors.h>
+#include <pcl_sgsoft/registration/correspondence_estimation_sgsoft.h>
+#include <pcl_sgsoft/registration/dense_map.h>
+#include <pcl_sgsoft/registration/map_orientation.h>
+#include <pcl_sgsoft/registration/spectral_refinement.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+#include <random>
+
+using namespace pcl::sgsoft;
+
+namespace {
+
+/** \a s with its vertices renumbered by a random permutation; perm[i] is the new index of vertex i. */
+Surface
+permuted (const Surface& s, std::vector<int>& perm, std::uint64_t seed)
+{
+  perm.resize (static_cast<std::size_t> (s.numVertices ()));
+  std::iota (perm.begin (), perm.end (), 0);
+  std::shuffle (perm.begin (), perm.end (), std::mt19937_64 (seed));
+  Surface out = s;
+  for (int i = 0; i < s.numVertices (); ++i)
+    out.vertices.row (perm[static_cast<std::size_t> (i)]) = s.vertices.row (i);
+  for (Eigen::Index k = 0; k < out.faces.size (); ++k)
+    out.faces.data ()[k] = perm[static_cast<std::size_t> (out.faces.data ()[k])];
+  return out;
+}
+
+/** \a truth with a fraction of its entries replaced by random target vertices. */
+std::vector<int>
+corrupted (const std::vector<int>& truth, double fraction, int targets, std::uint64_t seed)
+{
+  std::mt19937_64 rng (seed);
+  std::uniform_real_distribution<double> u;
+  std::vector<int> out = truth;
+  for (int& t : out)
+    if (u (rng) < fraction)
+      t = static_cast<int> (rng () % static_cast<std::uint64_t> (targets));
+  return out;
+}
+
+double
+fractionEqual (const std::vector<int>& a, const std::vector<int>& b)
+{
+  int same = 0;
+  for (std::size_t i = 0; i < a.size (); ++i)
+    same += a[i] == b[i] ? 1 : 0;
+  return static_cast<double> (same) / static_cast<double> (a.size ());
+}
+
+/** An ellipsoid as a latitude-longitude mesh whose vertices come in mirror pairs across x = 0,
+ * so that its left-right symmetry map is known exactly. Outward-oriented, poles included. */
+Surface
+symmetricEllipsoid (int rings, int segments)
+{
+  Surface s;
+  const int n = 2 + (rings - 1) * segments;
+  s.vertices.resize (n, 3);
+  s.vertices.row (0) << 0, 0, 1.0;
+  s.vertices.row (n - 1) << 0, 0, -1.0;
+  for (int r = 1; r < rings; ++r)
+    for (int j = 0; j < segments; ++j)
+    {
+      const double theta = M_PI * r / rings, phi = 2 * M_PI * j / segments + M_PI / 2;
+      // Bumps even in x keep the mirror symmetry and break the others.
+      const double bump = 1.0 + 0.15 * std::cos (3 * theta) * std::sin (phi) + 0.1 * std::cos (2 * phi);
+      s.vertices.row (1 + (r - 1) * segments + j) << 1.4 * bump * std::sin (theta) * std::cos (phi),
+          0.8 * bump * std::sin (theta) * std::sin (phi), std::cos (theta);
+    }
+  std::vector<Eigen::Vector3i> faces;
+  auto at = [&] (int r, int j) { return 1 + (r - 1) * segments + (j % segments); };
+  for (int j = 0; j < segments; ++j)
+  {
+    faces.emplace_back (0, at (1, j), at (1, j + 1));
+    faces.emplace_back (n - 1, at (rings - 1, j + 1), at (rings - 1, j));
+    for (int r = 1; r + 1 < rings; ++r)
+    {
+      faces.emplace_back (at (r, j), at (r + 1, j), at (r + 1, j + 1));
+      faces.emplace_back (at (r, j), at (r + 1, j + 1), at (r, j + 1));
+    }
+  }
+  s.faces.resize (static_cast<Eigen::Index> (faces.size ()), 3);
+  for (std::size_t f = 0; f < faces.size (); ++f)
+    s.faces.row (static_cast<Eigen::Index> (f)) = faces[f].transpose ();
+  // Outward: flip every face if the first one points inwards.
+  const Eigen::RowVector3d a = s.vertices.row (s.faces (1, 0)), b = s.vertices.row (s.faces (1, 1)),
+                           c = s.vertices.row (s.faces (1, 2));
+  if ((b - a).cross (c - a).dot ((a + b + c) / 3.0) < 0)
+    s.faces.col (1).swap (s.faces.col (2));
+  return s;
+}
+
+/** The vertex at each vertex's mirror position (x -> -x). */
+std::vector<int>
+mirrorPartners (const Surface& s)
+{
+  std::vector<int> partner (static_cast<std::size_t> (s.numVertices ()));
+  for (int i = 0; i < s.numVertices (); ++i)
+  {
+    Eigen::RowVector3d p = s.vertices.row (i);
+    p.x () = -p.x ();
+    (s.vertices.rowwise () - p).rowwise ().squaredNorm ().minCoeff (&partner[static_cast<std::size_t> (i)]);
+  }
+  return partner;
+}
+
+DescriptorMatrix
+randomUnitRows (int n, int d, std::uint64_t seed)
+{
+  std::mt19937_64 rng (seed);
+  std::normal_distribution<float> g;
+  DescriptorMatrix m (n, d);
+  for (Eigen::Index k = 0; k < m.size (); ++k)
+    m.data ()[k] = g (rng);
+  m.rowwise ().normalize ();
+  return m;
+}
+
+DescriptorMatrix
+rowsOf (const DescriptorMatrix& m, const std::vector<int>& rows)
+{
+  DescriptorMatrix out (static_cast<Eigen::Index> (rows.size ()), m.cols ());
+  for (std::size_t i = 0; i < rows.size (); ++i)
+    out.row (static_cast<Eigen::Index> (i)) = m.row (rows[i]);
+  return out;
+}
+
+ZoomOutOptions
+smallZoomOut ()
+{
+  ZoomOutOptions o;
+  o.initial_size = 8;
+  o.final_size = 32;
+  o.step = 4;
+  o.samples = 500;
+  return o;
+}
+
+} // namespace
+
+TEST (ZoomOut, RecoversAPermutedCopyFromAMapWithAQuarterWrong)
+{
+  const Surface a = sgsoft_test::makeBumpyShape (1200);
+  std::vector<int> perm;
+  const Surface b = permuted (a, perm, 5);
+  const Eigenpairs ea = unitAreaEigenpairs (a, 32), eb = unitAreaEigenpairs (b, 32);
+  const std::vector<int> noisy = corrupted (perm, 0.25, b.numVertices (), 7);
+  ASSERT_LT (fractionEqual (noisy, perm), 0.8);
+  const std::vector<int> refined = zoomOut (ea, eb, noisy, smallZoomOut ());
+  EXPECT_GT (fractionEqual (refined, perm), 0.97);
+}
+
+TEST (ZoomOut, OrthogonalFitsRecoverMoreThanFreeOnes)
+{
+  // The fit from a map with wrong matches is shrunk towards zero; projecting it back onto the
+  // orthogonal matrices is what lets the first steps override the wrong matches.
+  const Surface a = sgsoft_test::makeBumpyShape (1200);
+  std::vector<int> perm;
+  const Surface b = permuted (a, perm, 11);
+  const Eigenpairs ea = unitAreaEigenpairs (a, 32), eb = unitAreaEigenpairs (b, 32);
+  const std::vector<int> noisy = corrupted (perm, 0.6, b.numVertices (), 13);
+  ZoomOutOptions o = smallZoomOut ();
+  const double orthogonal = fractionEqual (zoomOut (ea, eb, noisy, o), perm);
+  o.orthogonal = false;
+  const double free = fractionEqual (zoomOut (ea, eb, noisy, o), perm);
+  EXPECT_GT (orthogonal, free + 0.05) << "orthogonal " << orthogonal << ", free " << free;
+}
+
+TEST (ZoomOut, RefusesMapsAndSizesThatDoNotFit)
+{
+  const Surface a = sgsoft_test::makeBumpyShape (400);
+  const Eigenpairs e = unitAreaEigenpairs (a, 16);
+  std::vector<int> identity (static_cast<std::size_t> (a.numVertices ()));
+  std::iota (identity.begin (), identity.end (), 0);
+  ZoomOutOptions o;
+  o.initial_size = 4;
+  o.final_size = 16;
+  EXPECT_NO_THROW (zoomOut (e, e, identity, o));
+  std::vector<int> short_map (identity.begin (), identity.end () - 1);
+  EXPECT_THROW (zoomOut (e, e, short_map, o), std::invalid_argument);
+  std::vector<int> out_of_range = identity;
+  out_of_range[3] = a.numVertices ();
+  EXPECT_THROW (zoomOut (e, e, out_of_range, o), std::invalid_argument);
+  o.final_size = 17;
+  EXPECT_THROW (zoomOut (e, e, identity, o), std::invalid_argument);
+}
+
+TEST (VertexOrientation, PlusOneForTheIdentityAndMinusOneForTheMirrorSwap)
+{
+  const Surface s = symmetricEllipsoid (14, 24);
+  const std::vector<int> partner = mirrorPartners (s);
+  std::vector<int> identity (partner.size ());
+  std::iota (identity.begin (), identity.end (), 0);
+  EXPECT_GT (vertexOrientation (s, s, identity).minCoeff (), 0.99);
+  EXPECT_LT (vertexOrientation (s, s, partner).maxCoeff (), -0.99);
+}
+
+TEST (DenseMap, LeftRightDecisionUndoesAWholeMirrorSwap)
+{
+  // Descriptors that send every vertex to its mirror partner (what a network that took the
+  // wrong side would give), and mirrored descriptors that send it to itself.
+  const Surface s = symmetricEllipsoid (14, 24);
+  const std::vector<int> partner = mirrorPartners (s);
+  DescribedShape target;
+  target.surface = &s;
+  target.descriptors = randomUnitRows (s.numVertices (), 16, 3);
+  target.basis = unitAreaEigenpairs (s, 32);
+  DescribedShape source = target;
+  source.descriptors = rowsOf (target.descriptors, partner);
+  const DescriptorMatrix mirrored = target.descriptors;
+
+  DenseMapOptions o;
+  o.zoomout = smallZoomOut ();
+  const DenseMap plain = denseMap (source, target, o, [&] { return mirrored; });
+  EXPECT_FALSE (plain.tried_alternative);
+  EXPECT_GT (fractionEqual (plain.source_to_target, partner), 0.95);
+
+  o.left_right = true;
+  const DenseMap decided = denseMap (source, target, o, [&] { return mirrored; });
+  ASSERT_TRUE (decided.tried_alternative);
+  EXPECT_NE (decided.choice, MapChoice::Direct);
+  EXPECT_LT (decided.direct_orientation, -0.9);
+  EXPECT_GT (decided.orientation, 0.9);
+  std::vector<int> identity (partner.size ());
+  std::iota (identity.begin (), identity.end (), 0);
+  EXPECT_GT (fractionEqual (decided.source_to_target, identity), 0.95);
+  EXPECT_EQ (decided.others.size (), 2u);
+}
+
+TEST (DenseMap, KeepsAMapThatAlreadyKeepsOrientation)
+{
+  const Surface s = symmetricEllipsoid (14, 24);
+  DescribedShape shape;
+  shape.surface = &s;
+  shape.descriptors = randomUnitRows (s.numVertices (), 16, 9);
+  shape.basis = unitAreaEigenpairs (s, 32);
+  DenseMapOptions o;
+  o.zoomout = smallZoomOut ();
+  o.left_right = true;
+  const DescriptorMatrix mirrored = rowsOf (shape.descriptors, mirrorPartners (s));
+  const DenseMap m = denseMap (shape, shape, o, [&] { return mirrored; });
+  EXPECT_EQ (m.choice, MapChoice::Direct);
+  EXPECT_GT (m.orientation, 0.9);
+}
+
+TEST (CorrespondenceEstimationSGSoft, RefinementMendsWrongMatchesAndNeedsBothBases)
+{
+  using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+  using Features = pcl::PointCloud<pcl::SGSoftSignature64>;
+  const Surface a = sgsoft_test::makeBumpyShape (1200);
+  std::vector<int> perm;
+  const Surface b = permuted (a, perm, 21);
+  // Target descriptors at random; the source's are the target's through the permutation, with a
+  // third of them replaced by unrelated ones.
+  const DescriptorMatrix target_descriptors = randomUnitRows (b.numVertices (), 64, 1);
+  DescriptorMatrix source_descriptors = rowsOf (target_descriptors, perm);
+  const DescriptorMatrix noise = randomUnitRows (a.numVertices (), 64, 2);
+  std::mt19937_64 rng (4);
+  for (int i = 0; i < a.numVertices (); ++i)
+    if (rng () % 3 == 0)
+      source_descriptors.row (i) = noise.row (i);
+  auto cloudOf = [] (const Surface& s) {
+    auto c = pcl::make_shared<Cloud> ();
+    for (int i = 0; i < s.numVertices (); ++i)
+      c->push_back (pcl::PointXYZ (static_cast<float> (s.vertices (i, 0)), static_cast<float> (s.vertices (i, 1)),
+                                   static_cast<float> (s.vertices (i, 2))));
+    return c;
+  };
+  auto featuresOf = [] (const DescriptorMatrix& d) {
+    auto f = pcl::make_shared<Features> ();
+    f->resize (static_cast<std::size_t> (d.rows ()));
+    for (Eigen::Index i = 0; i < d.rows (); ++i)
+      for (int k = 0; k < 64; ++k)
+        (*f)[static_cast<std::size_t> (i)].descriptor[k] = d (i, k);
+    return f;
+  };
+  pcl::registration::CorrespondenceEstimationSGSoft<pcl::PointXYZ, pcl::PointXYZ> ce;
+  ce.setInputSource (cloudOf (a));
+  ce.setInputTarget (cloudOf (b));
+  ce.setSourceFeatures (featuresOf (source_descriptors));
+  ce.setTargetFeatures (featuresOf (target_descriptors));
+  auto correctFraction = [&] (const pcl::Correspondences& c) {
+    int right = 0;
+    for (const auto& m : c)
+      right += m.index_match == perm[static_cast<std::size_t> (m.index_query)] ? 1 : 0;
+    return static_cast<double> (right) / static_cast<double> (a.numVertices ());
+  };
+  pcl::Correspondences raw, refined;
+  ce.determineCorrespondences (raw);
+  ASSERT_EQ (raw.size (), static_cast<std::size_t> (a.numVertices ()));
+
+  ZoomOutOptions z = smallZoomOut ();
+  z.descriptor_weight = 0.5; // random descriptors: let the spectral embedding lead
+  ce.setRefinement (true, z);
+  ce.determineCorrespondences (refined);
+  EXPECT_TRUE (refined.empty ()) << "refinement without bases must give nothing, not a raw map";
+
+  ce.setSourceBasis (unitAreaEigenpairs (a, 32));
+  ce.setTargetBasis (unitAreaEigenpairs (b, 32));
+  ce.determineCorrespondences (refined);
+  ASSERT_EQ (refined.size (), static_cast<std::size_t> (a.numVertices ()));
+  EXPECT_LT (correctFraction (raw), 0.75);
+  EXPECT_GT (correctFraction (refined), 0.95);
+  for (const auto& m : refined)
+    EXPECT_GE (m.distance, -1e-5f);
+}
