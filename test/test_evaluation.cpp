@@ -173,3 +173,50 @@ TEST (DescriptorMethods, BaselinesGiveOneFiniteRowPerVertex)
     EXPECT_GT (d.norm (), 0.0f) << name;
   }
 }
+
+TEST (BenchmarkDataset, MirroredGroundTruthOfATemplateIndexedShape)
+{
+  // A template of 6 vertices; common points 0..3 are template vertices 5, 1, 3, 0. On the remeshed
+  // shape, common point k is vertex gt[k] and its mirror image is vertex sym[k]: points 0 <-> 1 and
+  // 2 <-> 3 are mirror pairs.
+  const std::vector<int> sample{5, 1, 3, 0};
+  const std::vector<int> gt{10, 11, 12, 13};
+  const std::vector<int> sym{11, 10, 13, 12};
+  // The template-indexed shape: template vertex v is its vertex 100 + v.
+  const std::vector<int> template_gt{100, 101, 102, 103, 104, 105};
+  const auto mirrored = mirroredTemplateGroundTruth (template_gt, sample, gt, sym);
+  ASSERT_EQ (mirrored.size (), template_gt.size ());
+  EXPECT_EQ (mirrored[5], 101); // common point 0 (template 5) mirrors to point 1 (template 1)
+  EXPECT_EQ (mirrored[1], 105);
+  EXPECT_EQ (mirrored[3], 100); // point 2 (template 3) <-> point 3 (template 0)
+  EXPECT_EQ (mirrored[0], 103);
+  EXPECT_EQ (mirrored[2], -1); // not a common point
+  EXPECT_EQ (mirrored[4], -1);
+  EXPECT_THROW (mirroredTemplateGroundTruth (template_gt, sample, gt, {11, 10}), std::invalid_argument);
+}
+
+TEST (Evaluation, RefinedRunsReportTheRawMapsFiguresToo)
+{
+  const std::string dir = sgsoft_test::freshDirectory ("tiny_refined");
+  sgsoft_test::writeTinyBenchmark (dir + "/data", 3);
+  const auto dataset = BenchmarkDataset::open (dir + "/data");
+  EvaluationOptions plain;
+  plain.progress = false;
+  const auto raw = evaluate (FpfhMethod (), dataset, plain);
+  EvaluationOptions refined = plain;
+  refined.map.refine = true;
+  refined.map.zoomout.initial_size = 4;
+  refined.map.zoomout.final_size = 12;
+  const auto r = evaluate (FpfhMethod (), dataset, refined);
+  ASSERT_EQ (r.pairs.size (), raw.pairs.size ());
+  EXPECT_DOUBLE_EQ (r.raw_mean_error, raw.mean_error);
+  EXPECT_DOUBLE_EQ (r.raw_median_error, raw.median_error);
+  EXPECT_DOUBLE_EQ (raw.raw_mean_error, raw.mean_error);
+  bool some_pair_changed = false;
+  for (std::size_t i = 0; i < r.pairs.size (); ++i)
+  {
+    EXPECT_DOUBLE_EQ (r.pairs[i].raw_mean_error, raw.pairs[i].mean_error);
+    some_pair_changed = some_pair_changed || r.pairs[i].mean_error != r.pairs[i].raw_mean_error;
+  }
+  EXPECT_TRUE (some_pair_changed) << "refinement left every map as it was";
+}

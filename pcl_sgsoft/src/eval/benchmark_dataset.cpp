@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <stdexcept>
 
@@ -46,6 +47,28 @@ isFaustTraining (const std::string& name)
   static const std::regex faust ("tr_reg_(\\d{3})");
   std::smatch m;
   return std::regex_match (name, m, faust) && std::stoi (m[1]) < 80;
+}
+
+/** FAUST_a has no .sym.vts; its shapes are FAUST_r's test bodies, whose sym files (on FAUST_r's
+ * common points, which sampleID.vts names as FAUST template vertices) give the mirror map. */
+void
+deriveSymmetricGroundTruth (const fs::path& root, BenchmarkDataset& ds)
+{
+  if (ds.hasSymmetricGroundTruth ())
+    return;
+  const fs::path faust_r = root.parent_path ().empty () ? fs::path ("..") / "FAUST_r" : root.parent_path () / "FAUST_r";
+  const fs::path corres = faust_r / "vtx_5k" / "corres";
+  if (fs::weakly_canonical (faust_r) == fs::weakly_canonical (root) || !fs::exists (corres / "sampleID.vts"))
+    return;
+  const std::vector<int> sample = readVts ((corres / "sampleID.vts").string ());
+  for (auto& shape : ds.shapes)
+  {
+    const fs::path gt = corres / (shape.name + ".vts"), sym = corres / (shape.name + ".sym.vts");
+    if (!fs::exists (gt) || !fs::exists (sym))
+      continue;
+    shape.derived_sym_gt =
+        mirroredTemplateGroundTruth (readVts (shape.gt_path), sample, readVts (gt.string ()), readVts (sym.string ()));
+  }
 }
 
 std::vector<ShapePair>
@@ -112,6 +135,7 @@ BenchmarkDataset::open (const std::string& dir)
   }
   if (ds.shapes.empty ())
     throw std::runtime_error (dir + ": no mesh has a ground-truth file in " + corres.string ());
+  deriveSymmetricGroundTruth (root, ds);
   // Class names sort pairs deterministically; numbers inside a class sort naturally.
   std::stable_sort (ds.shapes.begin (), ds.shapes.end (), [] (const BenchmarkShape& a, const BenchmarkShape& b) {
     if (a.shape_class != b.shape_class)
@@ -125,6 +149,29 @@ BenchmarkDataset::open (const std::string& dir)
     return num (a.name) < num (b.name);
   });
   return ds;
+}
+
+std::vector<int>
+mirroredTemplateGroundTruth (const std::vector<int>& template_gt, const std::vector<int>& sample,
+                             const std::vector<int>& gt, const std::vector<int>& sym_gt)
+{
+  if (sample.size () != gt.size () || gt.size () != sym_gt.size ())
+    throw std::invalid_argument ("mirroredTemplateGroundTruth: the common-point files differ in length");
+  std::map<int, int> common_point_of_vertex;
+  for (std::size_t k = 0; k < gt.size (); ++k)
+    common_point_of_vertex.emplace (gt[k], static_cast<int> (k));
+  std::vector<int> out (template_gt.size (), -1);
+  for (std::size_t k = 0; k < sample.size (); ++k)
+  {
+    const auto mirror = common_point_of_vertex.find (sym_gt[k]);
+    const auto line = static_cast<std::size_t> (sample[k]);
+    if (mirror == common_point_of_vertex.end () || line >= out.size ())
+      continue;
+    const auto mirror_line = static_cast<std::size_t> (sample[static_cast<std::size_t> (mirror->second)]);
+    if (mirror_line < template_gt.size ())
+      out[line] = template_gt[mirror_line];
+  }
+  return out;
 }
 
 std::vector<ShapePair>
@@ -142,7 +189,8 @@ BenchmarkDataset::trainingPairs () const
 bool
 BenchmarkDataset::hasSymmetricGroundTruth () const
 {
-  return std::any_of (shapes.begin (), shapes.end (), [] (const BenchmarkShape& s) { return !s.sym_gt_path.empty (); });
+  return std::any_of (shapes.begin (), shapes.end (),
+                      [] (const BenchmarkShape& s) { return !s.sym_gt_path.empty () || !s.derived_sym_gt.empty (); });
 }
 
 std::vector<ShapePair>

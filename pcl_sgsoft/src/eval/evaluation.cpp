@@ -42,6 +42,26 @@ struct ShapeData
   std::vector<int> gt, sym_gt;
 };
 
+/** Error against the mirrored ground truth, and whether it beats the direct one, over the lines
+ * the mirrored ground truth covers (all of them, except for derived ones: see BenchmarkShape). */
+void
+scoreFlip (const DistanceMatrix& distances, double sqrt_area, const std::vector<int>& map, const ShapeData& src,
+           const ShapeData& tgt, PairResult& r)
+{
+  std::vector<int> source_gt, source_sym, target_gt;
+  for (std::size_t k = 0; k < src.sym_gt.size () && k < src.gt.size (); ++k)
+    if (src.sym_gt[k] >= 0)
+    {
+      source_gt.push_back (src.gt[k]);
+      source_sym.push_back (src.sym_gt[k]);
+      target_gt.push_back (tgt.gt[k]);
+    }
+  if (source_gt.empty ())
+    return;
+  r.sym_mean_error = mean (geodesicErrors (distances, sqrt_area, map, source_sym, target_gt));
+  r.flipped = r.sym_mean_error < mean (geodesicErrors (distances, sqrt_area, map, source_gt, target_gt));
+}
+
 int
 basisSizeFor (const DenseMapOptions& o)
 {
@@ -133,6 +153,8 @@ evaluate (const DescriptorMethod& method, const BenchmarkDataset& dataset, const
     d.gt = readVts (info.gt_path);
     if (!info.sym_gt_path.empty ())
       d.sym_gt = readVts (info.sym_gt_path);
+    else
+      d.sym_gt = info.derived_sym_gt;
     const auto start = Clock::now ();
     ShapeDescription description = method.describe (d.surface, basisSizeFor (options.map));
     d.descriptor_seconds = secondsSince (start);
@@ -209,11 +231,7 @@ evaluate (const DescriptorMethod& method, const BenchmarkDataset& dataset, const
     }
     all_errors.insert (all_errors.end (), errors.begin (), errors.end ());
     if (!src.sym_gt.empty ())
-    {
-      r.sym_mean_error =
-          mean (geodesicErrors (*target_distances, target_sqrt_area, map.source_to_target, src.sym_gt, tgt.gt));
-      r.flipped = r.sym_mean_error < r.mean_error;
-    }
+      scoreFlip (*target_distances, target_sqrt_area, map.source_to_target, src, tgt, r);
     if (!options.save_maps_dir.empty ())
       writeMap ((fs::path (options.save_maps_dir) / (r.source + "__" + r.target + ".map")).string (),
                 map.source_to_target);

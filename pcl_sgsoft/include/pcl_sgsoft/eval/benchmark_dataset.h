@@ -17,6 +17,10 @@ struct BenchmarkShape
   std::string mesh_path;
   std::string gt_path;     ///< NAME.vts: line k is the vertex of this shape on the common index set
   std::string sym_gt_path; ///< NAME.sym.vts (the mirrored correspondence), empty when absent
+  /** Without NAME.sym.vts: the mirrored correspondence derived from a sibling benchmark of the same
+   * bodies (FAUST_a from ../FAUST_r: its sym files and sampleID.vts), 0-based, aligned with the
+   * lines of NAME.vts, -1 on the lines it does not cover; empty when there is none. */
+  std::vector<int> derived_sym_gt;
   std::string shape_class; ///< name without its trailing digits ("tr_reg_", "cat"): pairs stay within a class
   bool training = false;   ///< FAUST training shapes tr_reg_000..079, never used as test shapes
 };
@@ -68,6 +72,15 @@ readIntegerFile (const std::string& path, const std::string& what);
 /** \brief Reads a .vts file (1-based vertex indices, one per line) as 0-based indices. */
 std::vector<int>
 readVts (const std::string& path);
+
+/** \brief The mirrored ground truth of a shape whose ground truth \a template_gt is indexed by the
+ * vertices of a template (FAUST_a: 6890 FAUST vertices), from a remeshed benchmark of the same
+ * bodies whose common points are template vertices \a sample (FAUST_r's sampleID.vts) and whose
+ * \a gt and \a sym_gt give, for common point k, the vertex of k and of its mirror image.
+ * Lines of the template that are not common points get -1. */
+std::vector<int>
+mirroredTemplateGroundTruth (const std::vector<int>& template_gt, const std::vector<int>& sample,
+                             const std::vector<int>& gt, const std::vector<int>& sym_gt);
 
 } // namespace sgsoft
 } // namespace pcl
