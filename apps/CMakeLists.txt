@@ -1,13 +1,16 @@
+# Command lines (CLI11) and the helpers the apps share.
+find_package(CLI11 REQUIRED)
+add_library(sgsoft_app_support STATIC app_support.cpp cli.cpp)
+target_link_libraries(sgsoft_app_support PUBLIC pcl_sgsoft CLI11::CLI11)
+
 foreach(app sgsoft_eval sgsoft_train)
   add_executable(${app} ${app}.cpp)
-  target_link_libraries(${app} PRIVATE pcl_sgsoft)
+  target_link_libraries(${app} PRIVATE sgsoft_app_support)
   target_compile_definitions(${app} PRIVATE SGSOFT_DEFAULT_CACHE_DIR="${SGSOFT_DEFAULT_CACHE_DIR}")
   install(TARGETS ${app} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endforeach()
 
 # Apps that render link the visualisation library as well.
-add_library(sgsoft_app_support STATIC app_support.cpp)
-target_link_libraries(sgsoft_app_support PUBLIC pcl_sgsoft)
 foreach(app sgsoft_match sgsoft_transfer_labels)
   add_executable(${app} ${app}.cpp)
   target_link_libraries(${app} PRIVATE sgsoft_app_support pcl_sgsoft_vis)

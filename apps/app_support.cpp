@@ -16,39 +16,6 @@ namespace sgsoft_apps {
 
 using namespace pcl::sgsoft;
 
-std::string
-Arguments::get (const std::string& name, const std::string& fallback) const
-{
-  const auto it = options.find (name);
-  return it == options.end () || it->second.empty () ? fallback : it->second.front ();
-}
-
-Arguments
-parseArguments (int argc, char** argv, const std::map<std::string, int>& arity)
-{
-  Arguments a;
-  for (int i = 1; i < argc; ++i)
-  {
-    const std::string token = argv[i];
-    if (token.size () > 1 && token[0] == '-' && token != "-")
-    {
-      const auto it = arity.find (token);
-      if (it == arity.end ())
-        throw std::invalid_argument ("unknown option " + token);
-      auto& values = a.options[token];
-      for (int k = 0; k < it->second; ++k)
-      {
-        if (i + 1 >= argc)
-          throw std::invalid_argument (token + " needs " + std::to_string (it->second) + " value(s)");
-        values.push_back (argv[++i]);
-      }
-    }
-    else
-      a.positional.push_back (token);
-  }
-  return a;
-}
-
 SGSoftModel::ConstPtr
 loadModelOrDefault (const std::string& path)
 {
@@ -94,29 +61,6 @@ mirroredDescriptors (const Described& d, const SGSoftModel& model)
 }
 
 } // namespace
-
-pcl::sgsoft::DenseMapOptions
-mapOptions (const Arguments& args)
-{
-  DenseMapOptions o;
-  o.refine = !args.has ("--raw");
-  o.left_right = args.has ("--left-right");
-  if (args.has ("--zoomout"))
-  {
-    const auto& v = args.options.at ("--zoomout");
-    o.zoomout.initial_size = std::stoi (v[0]);
-    o.zoomout.final_size = std::stoi (v[1]);
-    o.zoomout.step = std::stoi (v[2]);
-  }
-  return o;
-}
-
-const std::map<std::string, int>&
-mapOptionArity ()
-{
-  static const std::map<std::string, int> arity{{"--raw", 0}, {"--left-right", 0}, {"--zoomout", 3}};
-  return arity;
-}
 
 MatchedShapes
 matchFiles (const std::string& source_path, const std::string& target_path, const SGSoftModel& model,

@@ -1,29 +1,15 @@
-// Helpers shared by the command-line apps: argument parsing, model loading, matching two
-// files, and re-running under Xvfb for headless screenshots.
+// Helpers shared by the command-line apps: model loading, matching two files, and re-running
+// under Xvfb for headless screenshots (command lines: cli.h).
 #pragma once
 
 #include <pcl_sgsoft/mesh/surface.h>
 #include <pcl_sgsoft/model/sgsoft_model.h>
 #include <pcl_sgsoft/registration/dense_map.h>
 
-#include <map>
 #include <string>
 #include <vector>
 
 namespace sgsoft_apps {
-
-/** Positional arguments and "--name value..." options; unknown options are an error. */
-struct Arguments
-{
-  std::vector<std::string> positional;
-  std::map<std::string, std::vector<std::string>> options; // name -> its values (flags: none)
-  bool has (const std::string& name) const { return options.count (name) > 0; }
-  std::string get (const std::string& name, const std::string& fallback = "") const;
-};
-
-/** \a arity: option name -> number of values it takes (0 for a flag). */
-Arguments
-parseArguments (int argc, char** argv, const std::map<std::string, int>& arity);
 
 /** The model at \a path, or the shipped default when \a path is empty. */
 pcl::sgsoft::SGSoftModel::ConstPtr
@@ -40,18 +26,6 @@ struct MatchedShapes
   double orientation = 0;                                  // mapOrientation() score of source_to_target
   double seconds_load = 0, seconds_describe = 0, seconds_match = 0, seconds_refine = 0, seconds_decision = 0;
 };
-
-/** The options every matching app shares: --raw (no refinement), --left-right,
- * --zoomout FIRST LAST STEP; and their arities for parseArguments(). */
-pcl::sgsoft::DenseMapOptions
-mapOptions (const Arguments& args);
-const std::map<std::string, int>&
-mapOptionArity ();
-/** The usage lines of those options. */
-constexpr const char* kMapOptionsUsage =
-    "  --raw                  plain nearest-neighbour map (no spectral refinement)\n"
-    "  --zoomout F L S        refinement basis sizes: first, last, step (default 16 64 4)\n"
-    "  --left-right           test-time left-right decision (one more network pass per shape)\n";
 
 /** Which maps an app needs (each refined direction costs its own ZoomOut). */
 enum class Directions

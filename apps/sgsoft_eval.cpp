@@ -3,9 +3,9 @@
 // symmetric flips and time per pair.
 //
 //   sgsoft_eval --method NAME --dataset DIR [--dataset DIR ...] [--pairs N]
-//               [--save-maps OUTDIR] [--report OUT.json] [--cache DIR]
-//               [--split test|train] [--classes a,b,...] [--radius R] [--threads T]
-//               [--model FILE] [--random-rotation SEED] [--quiet]
+//               [--save-maps OUTDIR] [--report OUT.json] [--refine] ...   (--help lists them all)
+#include "cli.h"
+
 #include <pcl_sgsoft/eval/evaluation.h>
 #include <pcl_sgsoft/eval/report.h>
 
@@ -25,22 +25,6 @@ using namespace pcl::sgsoft;
 
 namespace {
 
-void
-usage ()
-{
-  std::cerr << "usage: sgsoft_eval --method NAME --dataset DIR [--dataset DIR ...] [--pairs N]\n"
-               "                   [--save-maps OUTDIR] [--report OUT.json] [--cache DIR]\n"
-               "                   [--split test|train] [--classes a,b,...] [--radius R] [--threads T]\n"
-               "                   [--model FILE] [--random-rotation SEED] [--quiet]\n"
-               "                   [--refine] [--zoomout FIRST,LAST,STEP] [--zoomout-samples N]\n"
-               "                   [--left-right] [--min-orientation S]\n"
-               "methods:";
-  for (const auto& n : descriptorMethodNames ())
-    std::cerr << ' ' << n;
-  std::cerr << "\n--report OUT.json also writes OUT.md (table) and OUT.png (error curves).\n"
-               "With several --dataset, --save-maps writes into OUTDIR/<dataset>/.\n";
-}
-
 std::vector<std::string>
 splitCommas (const std::string& s)
 {
@@ -59,85 +43,58 @@ int
 main (int argc, char** argv)
 {
   pcl::console::setVerbosityLevel (pcl::console::L_ERROR);
-  std::string method_name, report, maps;
+  CLI::App app{"The benchmark harness: runs one correspondence method on benchmark folders with ground truth and "
+               "reports mean geodesic error, error curves, symmetric flips and time per pair.",
+               "sgsoft_eval"};
+  std::string method_name, report, maps, split = "test", classes;
   std::vector<std::string> datasets;
   EvaluationOptions options;
   options.cache_dir = SGSOFT_DEFAULT_CACHE_DIR;
   MethodOptions method_options;
-  try
-  {
-    for (int i = 1; i < argc; ++i)
+  bool quiet = false;
+  std::vector<int> zoomout;
+  std::string methods;
+  for (const auto& n : descriptorMethodNames ())
+    methods += (methods.empty () ? "" : ", ") + n;
+  app.add_option ("--method", method_name, "Method: " + methods)->required ();
+  app.add_option ("--dataset", datasets, "Benchmark folder (repeatable)")->required ();
+  app.add_option ("--pairs", options.max_pairs, "An evenly spaced subset of this many pairs (0: all)");
+  app.add_option ("--save-maps", maps, "Write SRC__TGT.map files here (OUTDIR/<dataset>/ with several datasets)");
+  app.add_option ("--report", report, "Write OUT.json, OUT.md (table) and OUT.png (error curves)");
+  app.add_option ("--cache", options.cache_dir, "Geodesic cache folder")->capture_default_str ();
+  app.add_option ("--split", split, "test, or train (for choosing options; never for reported figures)")->capture_default_str ()
+      ->check (CLI::IsMember ({"test", "train"}));
+  app.add_option ("--classes", classes, "Only these shape classes, comma-separated (e.g. david,michael,victoria)");
+  app.add_option ("--radius", method_options.radius, "Support radius of FPFH/SHOT in units of sqrt(area) (0: tuned)");
+  app.add_option ("--model", method_options.model_path, "SGSoft model file (default: the shipped default model)");
+  app.add_option ("--threads", method_options.threads, "Threads")->capture_default_str ();
+  app.add_option ("--random-rotation", options.random_rotation_seed, "Turn every shape by a random rotation from this seed");
+  app.add_flag ("--quiet", quiet, "No progress lines");
+  const std::string group = "Map refinement (off unless asked for; every report also gives the raw maps' figures)";
+  app.add_flag ("--refine", options.map.refine, "ZoomOut refinement of every map")->group (group);
+  app.add_option ("--zoomout", zoomout, "Basis sizes: first, last, step (default 16 64 4)")->expected (3)->group (group);
+  app.add_option ("--zoomout-samples", options.map.zoomout.samples, "Vertices per shape while the basis grows")->capture_default_str ()
+      ->group (group);
+  app.add_option ("--zoomout-descriptors", options.map.zoomout.descriptor_weight,
+                  "Weight of the descriptors beside the spectral embedding (unit descriptors only)")->capture_default_str ()
+      ->group (group);
+  app.add_flag ("--zoomout-free", "Do not project the fitted maps onto the orthogonal matrices")->group (group);
+  app.add_flag ("--left-right", options.map.left_right, "Test-time left-right decision (methods that describe mirror "
+                                                        "images)")
+      ->group (group);
+  app.add_option ("--min-orientation", options.map.min_orientation,
+                  "Make the decision only for maps whose orientation score is below this (1: always)")->capture_default_str ()
+      ->group (group);
+  return sgsoft_apps::runApp (app, argc, argv, [&] {
+    options.training_split = split == "train";
+    options.progress = !quiet;
+    options.classes = splitCommas (classes);
+    options.map.zoomout.orthogonal = app.count ("--zoomout-free") == 0;
+    if (zoomout.size () == 3)
     {
-      const std::string a = argv[i];
-      auto value = [&] () -> std::string {
-        if (i + 1 >= argc)
-          throw std::invalid_argument (a + " needs a value");
-        return argv[++i];
-      };
-      if (a == "--method")
-        method_name = value ();
-      else if (a == "--dataset")
-        datasets.push_back (value ());
-      else if (a == "--pairs")
-        options.max_pairs = std::stoi (value ());
-      else if (a == "--save-maps")
-        maps = value ();
-      else if (a == "--report")
-        report = value ();
-      else if (a == "--cache")
-        options.cache_dir = value ();
-      else if (a == "--split")
-      {
-        const std::string s = value ();
-        if (s != "test" && s != "train")
-          throw std::invalid_argument ("--split must be test or train");
-        options.training_split = s == "train";
-      }
-      else if (a == "--classes")
-        options.classes = splitCommas (value ());
-      else if (a == "--radius")
-        method_options.radius = std::stod (value ());
-      else if (a == "--model")
-        method_options.model_path = value ();
-      else if (a == "--threads")
-        method_options.threads = std::stoi (value ());
-      else if (a == "--random-rotation")
-        options.random_rotation_seed = std::stoull (value ());
-      else if (a == "--refine")
-        options.map.refine = true;
-      else if (a == "--left-right")
-        options.map.left_right = true;
-      else if (a == "--min-orientation")
-        options.map.min_orientation = std::stod (value ());
-      else if (a == "--zoomout")
-      {
-        const auto sizes = splitCommas (value ());
-        if (sizes.size () != 3)
-          throw std::invalid_argument ("--zoomout needs FIRST,LAST,STEP");
-        options.map.zoomout.initial_size = std::stoi (sizes[0]);
-        options.map.zoomout.final_size = std::stoi (sizes[1]);
-        options.map.zoomout.step = std::stoi (sizes[2]);
-      }
-      else if (a == "--zoomout-descriptors")
-        options.map.zoomout.descriptor_weight = std::stod (value ());
-      else if (a == "--zoomout-free")
-        options.map.zoomout.orthogonal = false;
-      else if (a == "--zoomout-samples")
-        options.map.zoomout.samples = std::stoi (value ());
-      else if (a == "--quiet")
-        options.progress = false;
-      else if (a == "-h" || a == "--help")
-      {
-        usage ();
-        return 0;
-      }
-      else
-        throw std::invalid_argument ("unknown argument " + a);
-    }
-    if (method_name.empty () || datasets.empty ())
-    {
-      usage ();
-      return 2;
+      options.map.zoomout.initial_size = zoomout[0];
+      options.map.zoomout.final_size = zoomout[1];
+      options.map.zoomout.step = zoomout[2];
     }
 #ifdef _OPENMP
     omp_set_num_threads (method_options.threads);
@@ -164,11 +121,5 @@ main (int argc, char** argv)
       writeCurvePlot (base.string () + ".png", results);
       std::cerr << "report: " << report << ", " << base.string () << ".md, " << base.string () << ".png\n";
     }
-  }
-  catch (const std::exception& e)
-  {
-    std::cerr << "sgsoft_eval: " << e.what () << "\n";
-    return 1;
-  }
-  return 0;
+  });
 }

@@ -1,5 +1,5 @@
 // sgsoft_match SRC TGT [--model FILE] [--map OUT.map] [--scores OUT.txt] [--colors OUTDIR]
-//              [--gt SRC.vts TGT.vts] [--raw] [--zoomout F L S] [--left-right]
+//              [--gt SRC.vts TGT.vts] [--raw] [--zoomout F L S] [--left-right]   (--help lists them)
 // Dense correspondence between two shapes (meshes or point clouds): one network pass per
 // shape, then each source vertex goes to the target vertex with the most similar descriptor,
 // and the map is refined with the shapes' Laplacian eigenbases (ZoomOut; --raw skips it).
@@ -8,6 +8,7 @@
 //   --colors  OUTDIR/source.ply and OUTDIR/target.ply, the target coloured through the map
 //   --gt      prints the mean geodesic error (x100, units of sqrt(target area)) under ground truth
 #include "app_support.h"
+#include "cli.h"
 
 #include <pcl_sgsoft/eval/evaluation.h>
 #include <pcl_sgsoft/eval/geodesic_error.h>
@@ -27,29 +28,27 @@ int
 main (int argc, char** argv)
 {
   pcl::console::setVerbosityLevel (pcl::console::L_ERROR);
-  const char* usage = "usage: sgsoft_match SRC TGT [--model FILE] [--map OUT.map] [--scores OUT.txt] [--colors OUTDIR]\n"
-                      "                    [--gt SRC.vts TGT.vts] [--raw] [--zoomout F L S] [--left-right]\n";
-  try
-  {
-    auto arity = sgsoft_apps::mapOptionArity ();
-    arity.insert ({{"--model", 1}, {"--map", 1}, {"--scores", 1}, {"--colors", 1}, {"--gt", 2}, {"--help", 0}});
-    const auto args = sgsoft_apps::parseArguments (argc, argv, arity);
-    if (args.has ("--help"))
-    {
-      std::cout << usage << sgsoft_apps::kMapOptionsUsage;
-      return 0;
-    }
-    if (args.positional.size () != 2)
-    {
-      std::cerr << usage;
-      return 2;
-    }
-    const auto model = sgsoft_apps::loadModelOrDefault (args.get ("--model"));
-    const auto m = sgsoft_apps::matchFiles (args.positional[0], args.positional[1], *model, sgsoft_apps::mapOptions (args),
-                                   args.has ("--colors") ? sgsoft_apps::Directions::Both : sgsoft_apps::Directions::Forward);
-    std::cout << "source " << args.positional[0] << ": " << m.source.numVertices () << " vertices"
+  CLI::App app{"Dense correspondence between two shapes (meshes or point clouds): one network pass per shape, "
+               "nearest descriptors, then spectral refinement.",
+               "sgsoft_match"};
+  std::string source_path, target_path, model_path, map_path, scores_path, colors_dir;
+  std::vector<std::string> gt;
+  sgsoft_apps::MapFlags map_flags;
+  app.add_option ("SRC", source_path, "Source shape (OFF, OBJ, PLY, PCD)")->required ();
+  app.add_option ("TGT", target_path, "Target shape")->required ();
+  app.add_option ("--model", model_path, "Model file (default: the shipped default model)");
+  app.add_option ("--map", map_path, "Write the map: one line per source vertex, its 0-based target vertex");
+  app.add_option ("--scores", scores_path, "Write the cosine similarity of each source vertex's match");
+  app.add_option ("--colors", colors_dir, "Write OUTDIR/source.ply and OUTDIR/target.ply, coloured through the map");
+  app.add_option ("--gt", gt, "Ground truth SRC.vts TGT.vts: print the mean geodesic error (x100)")->expected (2);
+  sgsoft_apps::addMapOptions (app, map_flags);
+  return sgsoft_apps::runApp (app, argc, argv, [&] {
+    const auto model = sgsoft_apps::loadModelOrDefault (model_path);
+    const auto m = sgsoft_apps::matchFiles (source_path, target_path, *model, sgsoft_apps::mapOptions (map_flags),
+                                   !colors_dir.empty () ? sgsoft_apps::Directions::Both : sgsoft_apps::Directions::Forward);
+    std::cout << "source " << source_path << ": " << m.source.numVertices () << " vertices"
               << (m.source.isPointCloud () ? " (point cloud)" : "") << "\n"
-              << "target " << args.positional[1] << ": " << m.target.numVertices () << " vertices"
+              << "target " << target_path << ": " << m.target.numVertices () << " vertices"
               << (m.target.isPointCloud () ? " (point cloud)" : "") << "\n"
               << "time: load " << m.seconds_load << " s, descriptors " << m.seconds_describe << " s, matching "
               << m.seconds_match << " s, refinement " << m.seconds_refine << " s, left-right " << m.seconds_decision
@@ -59,7 +58,7 @@ main (int argc, char** argv)
                 << (m.choice == MapChoice::Direct ? "direct map" : m.choice == MapChoice::Mirrored ? "mirrored map" : "combined map")
                 << " (orientation score " << m.orientation << ")\n";
 
-    if (args.has ("--map"))
+    if (!map_path.empty ())
     {
       // Lines follow the source file's vertices and name target file vertices.
       std::vector<int> map (m.source.original_index.empty () ? m.source_to_target.size () : 0);
@@ -71,21 +70,21 @@ main (int argc, char** argv)
         const int t = m.source_to_target[i];
         map[file_vertex] = m.target.original_index.empty () ? t : m.target.original_index[static_cast<std::size_t> (t)];
       }
-      writeMap (args.get ("--map"), map);
-      std::cout << "map: " << args.get ("--map") << "\n";
+      writeMap (map_path, map);
+      std::cout << "map: " << map_path << "\n";
     }
-    if (args.has ("--scores"))
+    if (!scores_path.empty ())
     {
-      std::ofstream out (args.get ("--scores"));
+      std::ofstream out (scores_path);
       for (float s : m.similarity)
         out << s << "\n";
       if (!out)
-        throw std::runtime_error (args.get ("--scores") + ": cannot write");
-      std::cout << "scores: " << args.get ("--scores") << "\n";
+        throw std::runtime_error (scores_path + ": cannot write");
+      std::cout << "scores: " << scores_path << "\n";
     }
-    if (args.has ("--colors"))
+    if (!colors_dir.empty ())
     {
-      const fs::path dir = args.get ("--colors");
+      const fs::path dir = colors_dir;
       fs::create_directories (dir);
       const VertexColours source_colours = coordinateColours (m.source);
       VertexColours target_colours (m.target.numVertices (), 3);
@@ -95,18 +94,11 @@ main (int argc, char** argv)
       savePly ((dir / "target.ply").string (), m.target, target_colours);
       std::cout << "colours: " << (dir / "source.ply").string () << ", " << (dir / "target.ply").string () << "\n";
     }
-    if (args.has ("--gt"))
+    if (!gt.empty ())
     {
-      const auto& gt = args.options.at ("--gt");
       const auto errors = sgsoft_apps::groundTruthErrors (m, gt[0], gt[1]);
       std::cout << "mean geodesic error x100: " << 100.0 * mean (errors) << " (median " << 100.0 * median (errors)
                 << ", " << errors.size () << " ground-truth points)\n";
     }
-  }
-  catch (const std::exception& e)
-  {
-    std::cerr << "sgsoft_match: " << e.what () << "\n";
-    return 1;
-  }
-  return 0;
+  });
 }

@@ -1,8 +1,9 @@
-// sgsoft_transfer_labels SRC SRC_LABELS TGT OUT_LABELS [--model FILE] [--colors OUT.ply]
+// sgsoft_transfer_labels SRC SRC_LABELS TGT OUT_LABELS [--model FILE] [--colors OUT.ply] (--help: all options)
 // Per-vertex labels (one integer per line, one line per source vertex) carried onto the
 // target: each target vertex takes the label of the source vertex whose descriptor is most
 // similar. --colors writes the target with one colour per label.
 #include "app_support.h"
+#include "cli.h"
 
 #include <pcl_sgsoft/eval/benchmark_dataset.h>
 #include <pcl_sgsoft/mesh/surface_io.h>
@@ -19,32 +20,27 @@ int
 main (int argc, char** argv)
 {
   pcl::console::setVerbosityLevel (pcl::console::L_ERROR);
-  const char* usage = "usage: sgsoft_transfer_labels SRC SRC_LABELS TGT OUT_LABELS [--model FILE] [--colors OUT.ply]\n"
-                      "                              [--raw] [--zoomout F L S] [--left-right]\n";
-  try
-  {
-    auto arity = sgsoft_apps::mapOptionArity ();
-    arity.insert ({{"--model", 1}, {"--colors", 1}, {"--help", 0}});
-    const auto args = sgsoft_apps::parseArguments (argc, argv, arity);
-    if (args.has ("--help"))
-    {
-      std::cout << usage << sgsoft_apps::kMapOptionsUsage;
-      return 0;
-    }
-    if (args.positional.size () != 4)
-    {
-      std::cerr << usage;
-      return 2;
-    }
-    const std::string& labels_path = args.positional[1];
+  CLI::App app{"Carries per-vertex integer labels (one per line) from a labelled source onto a target: each target "
+               "vertex takes the label of the source vertex it is matched to.",
+               "sgsoft_transfer_labels"};
+  std::string source_path, labels_path, target_path, out_path, model_path, colors_path;
+  sgsoft_apps::MapFlags map_flags;
+  app.add_option ("SRC", source_path, "Source shape")->required ();
+  app.add_option ("SRC_LABELS", labels_path, "Labels of the source's vertices, one integer per line")->required ();
+  app.add_option ("TGT", target_path, "Target shape")->required ();
+  app.add_option ("OUT_LABELS", out_path, "Labels of the target's vertices, written one per line")->required ();
+  app.add_option ("--model", model_path, "Model file (default: the shipped default model)");
+  app.add_option ("--colors", colors_path, "Write the target as PLY with one colour per label");
+  sgsoft_apps::addMapOptions (app, map_flags);
+  return sgsoft_apps::runApp (app, argc, argv, [&] {
     const auto raw = readIntegerFile (labels_path, "labels");
-    const auto model = sgsoft_apps::loadModelOrDefault (args.get ("--model"));
-    const auto m = sgsoft_apps::matchFiles (args.positional[0], args.positional[2], *model, sgsoft_apps::mapOptions (args),
+    const auto model = sgsoft_apps::loadModelOrDefault (model_path);
+    const auto m = sgsoft_apps::matchFiles (source_path, target_path, *model, sgsoft_apps::mapOptions (map_flags),
                                    sgsoft_apps::Directions::Backward);
     if (static_cast<int> (raw.size ()) != m.source.numVertices ())
       throw std::runtime_error (labels_path + ": " + std::to_string (raw.size ()) + " labels for a source with " +
                                 std::to_string (m.source.numVertices ()) + " vertices (one label per vertex is needed)");
-    std::ofstream out (args.positional[3]);
+    std::ofstream out (out_path);
     std::map<long, int> counts;
     std::vector<long> target_labels (static_cast<std::size_t> (m.target.numVertices ()));
     for (int t = 0; t < m.target.numVertices (); ++t)
@@ -54,10 +50,10 @@ main (int argc, char** argv)
       ++counts[target_labels[static_cast<std::size_t> (t)]];
     }
     if (!out)
-      throw std::runtime_error (args.positional[3] + ": cannot write");
-    std::cout << "labels: " << args.positional[3] << " (" << m.target.numVertices () << " target vertices, "
+      throw std::runtime_error (out_path + ": cannot write");
+    std::cout << "labels: " << out_path << " (" << m.target.numVertices () << " target vertices, "
               << counts.size () << " distinct labels)\n";
-    if (args.has ("--colors"))
+    if (!colors_path.empty ())
     {
       Eigen::Matrix<unsigned char, Eigen::Dynamic, 3, Eigen::RowMajor> rgb (m.target.numVertices (), 3);
       for (int t = 0; t < m.target.numVertices (); ++t)
@@ -67,14 +63,8 @@ main (int argc, char** argv)
         rgb.row (t) << static_cast<unsigned char> (60 + (h & 0xff) % 180), static_cast<unsigned char> (60 + ((h >> 8) & 0xff) % 180),
             static_cast<unsigned char> (60 + ((h >> 16) & 0xff) % 180);
       }
-      savePly (args.get ("--colors"), m.target, rgb);
-      std::cout << "colours: " << args.get ("--colors") << "\n";
+      savePly (colors_path, m.target, rgb);
+      std::cout << "colours: " << colors_path << "\n";
     }
-  }
-  catch (const std::exception& e)
-  {
-    std::cerr << "sgsoft_transfer_labels: " << e.what () << "\n";
-    return 1;
-  }
-  return 0;
+  });
 }

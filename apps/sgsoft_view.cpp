@@ -6,6 +6,7 @@
 // --screenshot it opens a window; with it, it renders headless (under xvfb-run when there
 // is no display: the program re-runs itself under xvfb-run -a).
 #include "app_support.h"
+#include "cli.h"
 
 #include <pcl_sgsoft/eval/evaluation.h>
 #include <pcl_sgsoft/eval/geodesic_error.h>
@@ -44,38 +45,39 @@ int
 main (int argc, char** argv)
 {
   pcl::console::setVerbosityLevel (pcl::console::L_ERROR);
-  const char* usage = "usage: sgsoft_view SRC TGT [--model FILE | --map FILE] [--gt SRC.vts TGT.vts] [--lines N]\n"
-                      "                   [--screenshot OUT.png] [--size W H] [--raw] [--zoomout F L S] [--left-right]\n";
-  try
-  {
-    auto arity = sgsoft_apps::mapOptionArity ();
-    arity.insert ({{"--model", 1}, {"--map", 1}, {"--gt", 2}, {"--lines", 1}, {"--screenshot", 1}, {"--size", 2}, {"--help", 0}});
-    const auto args = sgsoft_apps::parseArguments (argc, argv, arity);
-    if (args.has ("--help"))
-    {
-      std::cout << usage << sgsoft_apps::kMapOptionsUsage;
-      return 0;
-    }
-    if (args.positional.size () != 2 || (args.has ("--map") && args.has ("--model")))
-    {
-      std::cerr << usage;
-      return 2;
-    }
+  CLI::App app{"Shows two shapes side by side, the target coloured through the correspondence, with lines for a "
+               "sample of matches (and an error heat map with --gt); a window, or a PNG with --screenshot.",
+               "sgsoft_view"};
+  std::string source_path, target_path, model_path, map_path, screenshot;
+  std::vector<std::string> gt;
+  std::vector<int> size;
+  int lines_wanted = 40;
+  sgsoft_apps::MapFlags map_flags;
+  app.add_option ("SRC", source_path, "Source shape")->required ();
+  app.add_option ("TGT", target_path, "Target shape")->required ();
+  auto* model = app.add_option ("--model", model_path, "Model file (default: the shipped default model)");
+  app.add_option ("--map", map_path, "Show this map file instead of matching")->excludes (model);
+  app.add_option ("--gt", gt, "Ground truth SRC.vts TGT.vts: add the source coloured by error")->expected (2);
+  app.add_option ("--lines", lines_wanted, "Lines drawn for a sample of matches")->capture_default_str ();
+  app.add_option ("--screenshot", screenshot, "Render to this PNG instead of opening a window (headless: under xvfb-run)");
+  app.add_option ("--size", size, "Image or window size W H")->expected (2);
+  sgsoft_apps::addMapOptions (app, map_flags);
+  return sgsoft_apps::runApp (app, argc, argv, [&] {
     if (!sgsoft_apps::ensureDisplay (argc, argv))
       throw std::runtime_error ("no X display and no xvfb-run: install xvfb (scripts/install-deps.sh) or set DISPLAY");
 
     sgsoft_apps::MatchedShapes m;
-    if (args.has ("--map"))
+    if (!map_path.empty ())
     {
-      m.source = loadSurface (args.positional[0]);
-      m.target = loadSurface (args.positional[1]);
-      m.source_to_target = readMap (args.get ("--map"));
+      m.source = loadSurface (source_path);
+      m.target = loadSurface (target_path);
+      m.source_to_target = readMap (map_path);
       if (static_cast<int> (m.source_to_target.size ()) != m.source.numVertices ())
-        throw std::runtime_error (args.get ("--map") + ": " + std::to_string (m.source_to_target.size ()) +
+        throw std::runtime_error (map_path + ": " + std::to_string (m.source_to_target.size ()) +
                                   " lines for a source with " + std::to_string (m.source.numVertices ()) + " vertices");
       for (int t : m.source_to_target)
         if (t < 0 || t >= m.target.numVertices ())
-          throw std::runtime_error (args.get ("--map") + ": target vertex " + std::to_string (t) + " out of range");
+          throw std::runtime_error (map_path + ": target vertex " + std::to_string (t) + " out of range");
       // Target colours need target -> source: the nearest source vertex mapped onto each target vertex's position.
       DescriptorMatrix target_points = m.target.vertices.cast<float> ();
       DescriptorMatrix mapped (m.source.numVertices (), 3);
@@ -84,8 +86,8 @@ main (int argc, char** argv)
       m.target_to_source = exactNearestNeighbours (target_points, mapped, DescriptorMetric::Euclidean).index;
     }
     else
-      m = sgsoft_apps::matchFiles (args.positional[0], args.positional[1], *sgsoft_apps::loadModelOrDefault (args.get ("--model")),
-                                   sgsoft_apps::mapOptions (args),
+      m = sgsoft_apps::matchFiles (source_path, target_path, *sgsoft_apps::loadModelOrDefault (model_path),
+                                   sgsoft_apps::mapOptions (map_flags),
                                    sgsoft_apps::Directions::Both);
 
     std::vector<SceneShape> shapes (2);
@@ -99,9 +101,8 @@ main (int argc, char** argv)
       shapes[1].colours.row (t) = shapes[0].colours.row (m.target_to_source[static_cast<std::size_t> (t)]);
     const double gap = 0.25;
     shapes[1].offset.x () = 0.5 * width (shapes[0].surface) + 0.5 * width (shapes[1].surface) + gap;
-    if (args.has ("--gt"))
+    if (!gt.empty ())
     {
-      const auto& gt = args.options.at ("--gt");
       const auto errors = sgsoft_apps::groundTruthErrors (m, gt[0], gt[1]);
       std::cout << "mean geodesic error x100: " << 100.0 * mean (errors) << "\n";
       // Per source vertex: the error of the ground-truth line that uses it; vertices outside
@@ -121,7 +122,7 @@ main (int argc, char** argv)
       shapes.insert (shapes.begin (), heat);
     }
     std::vector<SceneLine> lines;
-    const int wanted = args.has ("--lines") ? std::stoi (args.get ("--lines")) : 40;
+    const int wanted = lines_wanted;
     const SceneShape& src = shapes[shapes.size () - 2];
     const SceneShape& tgt = shapes.back ();
     for (int k = 0; k < wanted && m.source.numVertices () > 0; ++k)
@@ -135,26 +136,20 @@ main (int argc, char** argv)
       lines.push_back (l);
     }
     SceneOptions o;
-    o.title = "sgsoft_view: " + args.positional[0] + " -> " + args.positional[1];
-    if (args.has ("--size"))
+    o.title = "sgsoft_view: " + source_path + " -> " + target_path;
+    if (size.size () == 2)
     {
-      o.width = std::stoi (args.options.at ("--size")[0]);
-      o.height = std::stoi (args.options.at ("--size")[1]);
+      o.width = size[0];
+      o.height = size[1];
     }
     else
       o.width = shapes.size () == 3 ? 1500 : 1000;
-    if (args.has ("--screenshot"))
+    if (!screenshot.empty ())
     {
-      renderScenePng (shapes, lines, o, args.get ("--screenshot"));
-      std::cout << "screenshot: " << args.get ("--screenshot") << "\n";
+      renderScenePng (shapes, lines, o, screenshot);
+      std::cout << "screenshot: " << screenshot << "\n";
     }
     else
       showScene (shapes, lines, o);
-  }
-  catch (const std::exception& e)
-  {
-    std::cerr << "sgsoft_view: " << e.what () << "\n";
-    return 1;
-  }
-  return 0;
+  });
 }

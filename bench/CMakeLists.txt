@@ -18,15 +18,10 @@ add_executable(field_stats field_stats.cpp)
 target_link_libraries(field_stats PRIVATE pcl_sgsoft)
 target_compile_definitions(field_stats PRIVATE SGSOFT_DEFAULT_MAKEHUMAN_DIR="${SGSOFT_DEFAULT_MAKEHUMAN_DIR}")
 
-# Agreement of the network inputs at ground-truth correspondences (discretisation robustness).
-add_executable(input_agreement input_agreement.cpp)
-target_link_libraries(input_agreement PRIVATE pcl_sgsoft)
-
 # How meshes are triangulated (density gradient, triangle shape, valences), and benchmark shapes
 # re-triangulated with their ground truth carried (discretisation robustness).
 add_executable(triangulation_probe triangulation_probe.cpp)
 target_link_libraries(triangulation_probe PRIVATE pcl_sgsoft)
 
-# Whether each shape's map onto a model's reference shape keeps orientation, as read and mirrored.
-add_executable(handedness_probe handedness_probe.cpp)
-target_link_libraries(handedness_probe PRIVATE pcl_sgsoft)
+# One-off research probes behind the findings in docs/RESEARCH.md.
+add_subdirectory(research)

@@ -14,6 +14,7 @@ packages=(
   libblas-dev         # cblas.h; the BLAS it links resolves to OpenBLAS through the alternatives
   libflann-dev libboost-all-dev
   nlohmann-json3-dev  # reports and model configuration
+  libcli11-dev        # the apps' command lines
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   xvfb xauth
   libopenmpi-dev      # VTK 9.1's CMake config needs MPI::MPI_C

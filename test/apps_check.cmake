@@ -68,3 +68,17 @@ execute_process(COMMAND ${MATCH} ${WORK}/garbage.off ${B} RESULT_VARIABLE rc ERR
 if(NOT rc EQUAL 1 OR NOT err MATCHES "garbage.off")
   message(FATAL_ERROR "a malformed file should fail naming it, got ${rc}: ${err}")
 endif()
+
+# Command lines: generated help, and a usage error names the option (exit 2).
+execute_process(COMMAND ${MATCH} --help RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+if(rc OR NOT out MATCHES "Usage: sgsoft_match" OR NOT out MATCHES "--raw")
+  message(FATAL_ERROR "sgsoft_match --help should print the generated usage, got ${rc}: ${out}")
+endif()
+execute_process(COMMAND ${MATCH} ${A} ${B} --no-such-option RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "--no-such-option")
+  message(FATAL_ERROR "an unknown option should fail with 2 naming it, got ${rc}: ${err}")
+endif()
+execute_process(COMMAND ${MATCH} ${A} RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 2 OR NOT err MATCHES "TGT")
+  message(FATAL_ERROR "a missing argument should fail with 2 naming it, got ${rc}: ${err}")
+endif()

@@ -1,0 +1,65 @@
+#include "cli.h"
+
+#include <iostream>
+
+namespace sgsoft_apps {
+
+int
+runApp (CLI::App& app, int argc, char** argv, const std::function<void ()>& body)
+{
+  try
+  {
+    app.parse (argc, argv);
+  }
+  catch (const CLI::CallForHelp&)
+  {
+    std::cout << app.help ();
+    return 0;
+  }
+  catch (const CLI::ParseError& e)
+  {
+    std::cerr << app.get_name () << ": " << e.what () << " (see " << app.get_name () << " --help)\n";
+    return 2;
+  }
+  try
+  {
+    body ();
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << app.get_name () << ": " << e.what () << "\n";
+    return 1;
+  }
+  return 0;
+}
+
+void
+addMapOptions (CLI::App& app, MapFlags& flags)
+{
+  const std::string group = "Map refinement";
+  app.add_flag ("--raw", flags.raw, "Plain nearest-neighbour map, no spectral refinement")->group (group);
+  app.add_option ("--zoomout", flags.zoomout, "Refinement basis sizes: first, last, step (default 16 64 4)")
+      ->expected (3)
+      ->group (group);
+  app.add_flag ("--left-right", flags.left_right,
+                "Test-time left-right decision: also map the mirror image and a region-by-region "
+                "combination, keep the one that keeps orientation best (one more network pass)")
+      ->group (group);
+}
+
+pcl::sgsoft::DenseMapOptions
+mapOptions (const MapFlags& flags)
+{
+  pcl::sgsoft::DenseMapOptions o;
+  o.refine = !flags.raw;
+  o.left_right = flags.left_right;
+  if (flags.zoomout.size () == 3)
+  {
+    o.zoomout.initial_size = flags.zoomout[0];
+    o.zoomout.final_size = flags.zoomout[1];
+    o.zoomout.step = flags.zoomout[2];
+  }
+  return o;
+}
+
+} // namespace sgsoft_apps

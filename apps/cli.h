@@ -1,0 +1,37 @@
+// Command lines of the apps: CLI11 parses them and generates --help; this runs an app's body
+// with the project's exit codes and one-line errors.
+#pragma once
+
+#include <pcl_sgsoft/registration/dense_map.h>
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace sgsoft_apps {
+
+/** Parses \a argv with \a app, then runs \a body. Exit codes: 0 on success and for --help (the
+ * generated help on stdout); 2 for a usage error (one line naming it, and a pointer to --help);
+ * 1 when \a body throws (one line, "APP: what"). */
+int
+runApp (CLI::App& app, int argc, char** argv, const std::function<void ()>& body);
+
+/** What the matching apps share: --raw, --zoomout F L S, --left-right. */
+struct MapFlags
+{
+  bool raw = false;
+  bool left_right = false;
+  std::vector<int> zoomout; ///< first, last, step; empty = the defaults
+};
+
+/** Adds the MapFlags options to \a app, in an option group of their own. */
+void
+addMapOptions (CLI::App& app, MapFlags& flags);
+
+/** The dense-map options \a flags ask for. */
+pcl::sgsoft::DenseMapOptions
+mapOptions (const MapFlags& flags);
+
+} // namespace sgsoft_apps
