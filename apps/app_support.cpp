@@ -5,7 +5,7 @@
 #include <pcl_sgsoft/eval/sgsoft_method.h>
 #include <pcl_sgsoft/mesh/surface_io.h>
 #include <pcl_sgsoft/model/shape_inputs.h>
-#include <pcl_sgsoft/registration/descriptor_matching.h>
+#include <pcl_sgsoft/descriptors/descriptor_matching.h>
 
 #include <chrono>
 #include <cstdlib>

@@ -70,8 +70,9 @@ main (int argc, char** argv)
   app.add_option ("--threads", method_options.threads, "Threads")->capture_default_str ();
   app.add_option ("--random-rotation", options.random_rotation_seed, "Turn every shape by a random rotation from this seed");
   app.add_flag ("--quiet", quiet, "No progress lines");
-  const std::string group = "Map refinement (off unless asked for; every report also gives the raw maps' figures)";
-  app.add_flag ("--refine", options.map.refine, "ZoomOut refinement of every map")->group (group);
+  const std::string group = "Map refinement (every report also gives the raw maps' figures)";
+  bool raw = false;
+  app.add_flag ("--raw", raw, "Plain nearest-neighbour maps, no ZoomOut refinement")->group (group);
   app.add_option ("--zoomout", zoomout, "Basis sizes: first, last, step (default 16 64 4)")->expected (3)->group (group);
   app.add_option ("--zoomout-samples", options.map.zoomout.samples, "Vertices per shape while the basis grows")->capture_default_str ()
       ->group (group);
@@ -87,6 +88,7 @@ main (int argc, char** argv)
       ->group (group);
   return sgsoft_apps::runApp (app, argc, argv, [&] {
     options.training_split = split == "train";
+    options.map.refine = !raw;
     options.progress = !quiet;
     options.classes = splitCommas (classes);
     options.map.zoomout.orthogonal = app.count ("--zoomout-free") == 0;

@@ -11,7 +11,7 @@
 #include <pcl_sgsoft/eval/evaluation.h>
 #include <pcl_sgsoft/eval/geodesic_error.h>
 #include <pcl_sgsoft/mesh/surface_io.h>
-#include <pcl_sgsoft/registration/descriptor_matching.h>
+#include <pcl_sgsoft/descriptors/descriptor_matching.h>
 #include <pcl_sgsoft/vis/shape_scene.h>
 
 #include <pcl/console/print.h>

@@ -1,9 +1,11 @@
 // time_pair SRC TGT [--model FILE] [--repeat N]: one pair from loaded meshes to the map with the
 // SGSoft model, repeated; prints the median split (geodesics, spectral, local frames, network,
-// retrieval), the model's size and the peak resident memory. A benchmark program: run by hand, not by ctest.
+// retrieval, refinement, left-right decision), the model's size and the peak resident memory. A benchmark program: run by hand, not by ctest.
 #include <pcl_sgsoft/eval/sgsoft_method.h>
 #include <pcl_sgsoft/mesh/surface_io.h>
 #include <pcl_sgsoft/model/sgsoft_model.h>
+#include <pcl_sgsoft/model/shape_inputs.h>
+#include <pcl_sgsoft/registration/dense_map.h>
 
 #include <sys/resource.h>
 
@@ -51,6 +53,20 @@ main (int argc, char** argv)
       const auto ds = model->describe (si), dt = model->describe (ti);
       const auto network_done = Clock::now ();
       const auto nn = exactNearestNeighbours (ds, dt, DescriptorMetric::Cosine);
+      const auto retrieval_done = Clock::now ();
+      // Refinement (the apps' default) of the source -> target map, then the left-right
+      // decision (--left-right: the mirrored source's network pass and two more refinements).
+      DescribedShape source{&src, ds, si.eigenpairs}, target{&tgt, dt, ti.eigenpairs};
+      DenseMapOptions refine;
+      const auto refined = zoomOut (source.basis, target.basis, nn.index, refine.zoomout, &ds, &dt);
+      const auto refine_done = Clock::now ();
+      DenseMapOptions decide;
+      decide.left_right = true;
+      const auto decided = denseMap (source, target, decide, [&] {
+        ShapeInputs mirrored = si;
+        mirrorShapeInputs (model->config ().inputs, mirrored);
+        return model->describe (mirrored);
+      });
       const auto end = Clock::now ();
       auto sec = [] (auto a, auto b) { return std::chrono::duration<double> (b - a).count (); };
       t["geodesics (per shape, in parallel)"].push_back (std::max (ts.geodesics, tt.geodesics));
@@ -58,9 +74,12 @@ main (int argc, char** argv)
       t["local frames (per shape)"].push_back (std::max (ts.local, tt.local));
       t["inputs, both shapes (wall)"].push_back (sec (start, inputs_done));
       t["network, two passes"].push_back (sec (inputs_done, network_done));
-      t["retrieval"].push_back (sec (network_done, end));
-      t["total"].push_back (sec (start, end));
-      (void) nn;
+      t["retrieval"].push_back (sec (network_done, retrieval_done));
+      t["refinement (default)"].push_back (sec (retrieval_done, refine_done));
+      t["left-right decision (--left-right)"].push_back (decided.seconds_decision);
+      t["total, default (inputs, network, retrieval, refinement)"].push_back (sec (start, refine_done));
+      (void) refined;
+      (void) end;
     }
     std::cout << "pair " << argv[1] << " (" << src.numVertices () << " vertices) -> " << argv[2] << " ("
               << tgt.numVertices () << " vertices), model " << model_path << " (" << model->parameterCount ()

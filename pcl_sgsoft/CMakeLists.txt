@@ -16,7 +16,7 @@ add_library(pcl_sgsoft SHARED
   src/geodesics/grouping.cpp
   src/geodesics/centre_directions.cpp
   src/blas_threads.cpp
-  src/registration/descriptor_matching.cpp
+  src/descriptors/descriptor_matching.cpp
   src/registration/map_orientation.cpp
   src/registration/spectral_refinement.cpp
   src/registration/dense_map.cpp

@@ -8,7 +8,7 @@ data=${2:-../shared/data}
 out=${3:-$build/benchmarks}
 mkdir -p "$out"
 for method in fpfh shot hks wks; do
-  "$build/apps/sgsoft_eval" --method "$method" \
+  "$build/apps/sgsoft_eval" --method "$method" --raw \
     --dataset "$data/FAUST_r" --dataset "$data/FAUST_a" --dataset "$data/TOSCA_Isometric" \
     --report "$out/$method.json"
 done

@@ -10,7 +10,7 @@ data=${2:-../shared/data}
 model=${3:-models/human.sgsoft}
 out=${4:-$build/benchmarks}
 mkdir -p "$out"
-eval=("$build/apps/sgsoft_eval" --method sgsoft --model "$model" --refine)
+eval=("$build/apps/sgsoft_eval" --method sgsoft --model "$model")
 "${eval[@]}" --dataset "$data/FAUST_r" --dataset "$data/FAUST_a" --report "$out/sgsoft_faust.json"
 "${eval[@]}" --dataset "$data/TOSCA_Isometric" --classes david,michael,victoria --report "$out/sgsoft_tosca_humans.json"
 "${eval[@]}" --dataset "$data/FAUST_r" --random-rotation 17 --report "$out/sgsoft_faust_rotated.json"

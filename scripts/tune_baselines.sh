@@ -9,7 +9,7 @@ data=${2:-../shared/data}
 pairs=${3:-20}
 for method in fpfh shot; do
   for radius in 0.03 0.05 0.07 0.10 0.15 0.20; do
-    err=$("$build/apps/sgsoft_eval" --method "$method" --dataset "$data/FAUST_r" --split train \
+    err=$("$build/apps/sgsoft_eval" --method "$method" --raw --dataset "$data/FAUST_r" --split train \
            --pairs "$pairs" --radius "$radius" --quiet | awk -F'|' '/FAUST_r/ {print $5}')
     echo "$method radius $radius: mean error x100 on $pairs training pairs =$err"
   done

@@ -52,6 +52,10 @@ add_test(NAME smoke_training_config_runs
     -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke_training.cmake)
 set_tests_properties(smoke_training_config_runs PROPERTIES TIMEOUT 600)
 
+# The library's folders depend on each other one way (the order is in the script and CONTRIBUTING.md).
+add_test(NAME library_dependency_order
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_SOURCE_DIR}/pcl_sgsoft -P ${CMAKE_CURRENT_SOURCE_DIR}/dependency_order_check.cmake)
+
 add_test(NAME eval_rejects_unknown_method COMMAND sgsoft_eval --method nope --dataset .)
 set_tests_properties(eval_rejects_unknown_method PROPERTIES WILL_FAIL TRUE)
 

@@ -4,7 +4,7 @@
 #include <pcl_sgsoft/eval/geodesic_error.h>
 #include <pcl_sgsoft/geodesics/heat_method.h>
 #include <pcl_sgsoft/mesh/surface_properties.h>
-#include <pcl_sgsoft/registration/descriptor_matching.h>
+#include <pcl_sgsoft/descriptors/descriptor_matching.h>
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>

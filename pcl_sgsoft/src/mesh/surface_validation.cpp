@@ -71,30 +71,36 @@ connectedComponents (const Surface& surface, int* count)
   return label;
 }
 
-ValidationReport
-validateSurface (Surface& s, const ValidationOptions& options)
+namespace {
+
+/** Every vertex's index in the file, when the loader did not record it. */
+void
+ensureOriginalIndex (Surface& s)
 {
-  ValidationReport report;
-  const int n = s.numVertices ();
-  if (n == 0)
-    throw SurfaceError (where (s) + ": empty surface (0 vertices)");
-  if (s.original_index.size () != static_cast<std::size_t> (n))
+  const auto n = static_cast<std::size_t> (s.numVertices ());
+  if (s.original_index.size () != n)
   {
-    s.original_index.resize (static_cast<std::size_t> (n));
+    s.original_index.resize (n);
     std::iota (s.original_index.begin (), s.original_index.end (), 0);
   }
+}
 
+void
+checkFiniteCoordinates (const Surface& s)
+{
   int non_finite = 0;
-  for (int i = 0; i < n; ++i)
+  for (int i = 0; i < s.numVertices (); ++i)
     if (!s.vertices.row (i).allFinite ())
       ++non_finite;
   if (non_finite > 0)
-    throw SurfaceError (where (s) + ": " + std::to_string (non_finite) + " of " + std::to_string (n) +
+    throw SurfaceError (where (s) + ": " + std::to_string (non_finite) + " of " + std::to_string (s.numVertices ()) +
                         " vertices have NaN or infinite coordinates");
+}
 
-  if (s.isPointCloud ())
-    return report;
-
+void
+checkFaceIndices (const Surface& s)
+{
+  const int n = s.numVertices ();
   int out_of_range = 0;
   for (int f = 0; f < s.numFaces (); ++f)
     for (int k = 0; k < 3; ++k)
@@ -103,8 +109,12 @@ validateSurface (Surface& s, const ValidationOptions& options)
   if (out_of_range > 0)
     throw SurfaceError (where (s) + ": " + std::to_string (out_of_range) + " face indices out of range (the surface has " +
                         std::to_string (n) + " vertices)");
+}
 
-  // Degenerate faces: a repeated vertex, or (numerically) zero area relative to the bounding box.
+/** Faces with a repeated vertex or (numerically) zero area relative to the bounding box. */
+int
+dropDegenerateFaces (Surface& s, const ValidationOptions& options, ValidationReport& report)
+{
   const double diag2 = (s.vertices.colwise ().maxCoeff () - s.vertices.colwise ().minCoeff ()).squaredNorm ();
   std::vector<bool> keep (static_cast<std::size_t> (s.numFaces ()), true);
   int degenerate = 0;
@@ -127,10 +137,15 @@ validateSurface (Surface& s, const ValidationOptions& options)
     report.degenerate_faces_dropped = degenerate;
     report.notes.push_back ("dropped " + std::to_string (degenerate) + " degenerate faces");
   }
+  return degenerate;
+}
 
-  // Duplicate faces: the same three vertices, in any order.
+/** Faces with the same three vertices as an earlier one, in any order. */
+int
+dropDuplicateFaces (Surface& s, const ValidationOptions& options, ValidationReport& report)
+{
   std::set<std::array<int, 3>> seen;
-  keep.assign (static_cast<std::size_t> (s.numFaces ()), true);
+  std::vector<bool> keep (static_cast<std::size_t> (s.numFaces ()), true);
   int duplicates = 0;
   for (int f = 0; f < s.numFaces (); ++f)
   {
@@ -150,13 +165,14 @@ validateSurface (Surface& s, const ValidationOptions& options)
     report.duplicate_faces_dropped = duplicates;
     report.notes.push_back ("dropped " + std::to_string (duplicates) + " duplicate faces");
   }
-  if (s.numFaces () == 0)
-    throw SurfaceError (where (s) + ": no valid faces left (all " + std::to_string (degenerate + duplicates) +
-                        " faces were degenerate or duplicates)");
+  return duplicates;
+}
 
-  // Non-manifold edges (shared by more than two faces): keep the first face that
-  // uses the edge in each direction and drop the others, which opens a small
-  // boundary but keeps every vertex and its index.
+/** Edges shared by more than two faces: the first face using the edge in each direction is
+ * kept and the others dropped, which opens a small boundary but keeps every vertex and its index. */
+void
+dropNonManifoldFaces (Surface& s, const ValidationOptions& options, ValidationReport& report)
+{
   std::unordered_map<std::uint64_t, std::vector<int>> edge_faces;
   for (int f = 0; f < s.numFaces (); ++f)
     for (int k = 0; k < 3; ++k)
@@ -164,14 +180,14 @@ validateSurface (Surface& s, const ValidationOptions& options)
       const int a = s.faces (f, k), b = s.faces (f, (k + 1) % 3);
       edge_faces[edgeKey (std::min (a, b), std::max (a, b))].push_back (f);
     }
-  keep.assign (static_cast<std::size_t> (s.numFaces ()), true);
+  std::vector<bool> keep (static_cast<std::size_t> (s.numFaces ()), true);
   int non_manifold = 0;
   for (const auto& [key, faces] : edge_faces)
   {
     if (faces.size () <= 2)
       continue;
     ++non_manifold;
-    const int lo = static_cast<int> (key >> 32);
+    const int lo = static_cast<int> (key >> 32), hi = static_cast<int> (key & 0xffffffffu);
     bool have_forward = false, have_backward = false;
     for (int f : faces)
     {
@@ -179,26 +195,29 @@ validateSurface (Surface& s, const ValidationOptions& options)
         continue;
       bool forward = false;
       for (int k = 0; k < 3; ++k)
-        forward = forward || (s.faces (f, k) == lo && s.faces (f, (k + 1) % 3) == static_cast<int> (key & 0xffffffffu));
+        forward = forward || (s.faces (f, k) == lo && s.faces (f, (k + 1) % 3) == hi);
       bool& have = forward ? have_forward : have_backward;
       if (have)
         keep[static_cast<std::size_t> (f)] = false;
       have = true;
     }
   }
-  if (non_manifold > 0)
-  {
-    const int dropped = static_cast<int> (std::count (keep.begin (), keep.end (), false));
-    if (!options.drop_non_manifold_faces)
-      throw SurfaceError (where (s) + ": " + std::to_string (non_manifold) +
-                          " non-manifold edges (shared by more than two faces)");
-    keepFaces (s, keep);
-    report.non_manifold_faces_dropped = dropped;
-    report.notes.push_back ("dropped " + std::to_string (dropped) + " faces at " + std::to_string (non_manifold) +
-                            " non-manifold edges");
-  }
+  if (non_manifold == 0)
+    return;
+  const int dropped = static_cast<int> (std::count (keep.begin (), keep.end (), false));
+  if (!options.drop_non_manifold_faces)
+    throw SurfaceError (where (s) + ": " + std::to_string (non_manifold) +
+                        " non-manifold edges (shared by more than two faces)");
+  keepFaces (s, keep);
+  report.non_manifold_faces_dropped = dropped;
+  report.notes.push_back ("dropped " + std::to_string (dropped) + " faces at " + std::to_string (non_manifold) +
+                          " non-manifold edges");
+}
 
-  // Orientation: every edge used at most once in each direction.
+/** Consistent orientation: every edge used at most once in each direction. */
+void
+checkOrientation (const Surface& s)
+{
   std::unordered_map<std::uint64_t, int> directed;
   for (int f = 0; f < s.numFaces (); ++f)
     for (int k = 0; k < 3; ++k)
@@ -210,60 +229,91 @@ validateSurface (Surface& s, const ValidationOptions& options)
   if (misoriented > 0)
     throw SurfaceError (where (s) + ": " + std::to_string (misoriented) +
                         " edges used twice in the same direction (inconsistently oriented or non-manifold faces)");
+}
 
-  // Isolated vertices.
+std::vector<bool>
+verticesOnFaces (const Surface& s)
+{
   std::vector<bool> used (static_cast<std::size_t> (s.numVertices ()), false);
   for (int f = 0; f < s.numFaces (); ++f)
     for (int k = 0; k < 3; ++k)
       used[static_cast<std::size_t> (s.faces (f, k))] = true;
-  const int isolated = static_cast<int> (std::count (used.begin (), used.end (), false));
-  if (isolated > 0)
-  {
-    if (options.remove_isolated_vertices)
-    {
-      keepVertices (s, used);
-      report.isolated_vertices_removed = isolated;
-      report.notes.push_back ("removed " + std::to_string (isolated) + " isolated vertices");
-    }
-    else
-    {
-      report.isolated_vertices_kept = isolated;
-      report.notes.push_back ("kept " + std::to_string (isolated) +
-                              " isolated vertices (zero area; geodesics reach them through their nearest mesh vertex)");
-    }
-  }
+  return used;
+}
 
-  // Connected components, counted over vertices that are in some face.
+void
+handleIsolatedVertices (Surface& s, const ValidationOptions& options, ValidationReport& report)
+{
+  const std::vector<bool> used = verticesOnFaces (s);
+  const int isolated = static_cast<int> (std::count (used.begin (), used.end (), false));
+  if (isolated == 0)
+    return;
+  if (options.remove_isolated_vertices)
+  {
+    keepVertices (s, used);
+    report.isolated_vertices_removed = isolated;
+    report.notes.push_back ("removed " + std::to_string (isolated) + " isolated vertices");
+  }
+  else
+  {
+    report.isolated_vertices_kept = isolated;
+    report.notes.push_back ("kept " + std::to_string (isolated) +
+                            " isolated vertices (zero area; geodesics reach them through their nearest mesh vertex)");
+  }
+}
+
+/** Connected components, counted over vertices that are in some face. */
+void
+handleComponents (Surface& s, const ValidationOptions& options, ValidationReport& report)
+{
   int label_count = 1;
   const auto label = connectedComponents (s, &label_count);
+  const std::vector<bool> used = verticesOnFaces (s);
   std::vector<int> sizes (static_cast<std::size_t> (label_count), 0);
-  used.resize (static_cast<std::size_t> (s.numVertices ()));
-  std::fill (used.begin (), used.end (), false);
-  for (int f = 0; f < s.numFaces (); ++f)
-    for (int k = 0; k < 3; ++k)
-      used[static_cast<std::size_t> (s.faces (f, k))] = true;
   for (std::size_t i = 0; i < label.size (); ++i)
     if (used[i])
       ++sizes[static_cast<std::size_t> (label[i])];
   const int count = static_cast<int> (std::count_if (sizes.begin (), sizes.end (), [] (int z) { return z > 0; }));
   report.components = count;
-  if (count > 1)
-  {
-    const int largest = static_cast<int> (std::max_element (sizes.begin (), sizes.end ()) - sizes.begin ());
-    const int removed = static_cast<int> (std::count (used.begin (), used.end (), true)) -
-                        sizes[static_cast<std::size_t> (largest)];
-    if (!options.keep_largest_component)
-      throw SurfaceError (where (s) + ": " + std::to_string (count) + " connected components (" +
-                          std::to_string (removed) +
-                          " vertices outside the largest); enable keep_largest_component to drop them");
-    std::vector<bool> keep_vertex (label.size ());
-    for (std::size_t i = 0; i < label.size (); ++i)
-      keep_vertex[i] = label[i] == largest || !used[i]; // isolated vertices follow their own rule
-    keepVertices (s, keep_vertex);
-    report.component_vertices_removed = removed;
-    report.notes.push_back ("kept the largest of " + std::to_string (count) + " components, removed " +
-                            std::to_string (removed) + " vertices");
-  }
+  if (count <= 1)
+    return;
+  const int largest = static_cast<int> (std::max_element (sizes.begin (), sizes.end ()) - sizes.begin ());
+  const int removed =
+      static_cast<int> (std::count (used.begin (), used.end (), true)) - sizes[static_cast<std::size_t> (largest)];
+  if (!options.keep_largest_component)
+    throw SurfaceError (where (s) + ": " + std::to_string (count) + " connected components (" + std::to_string (removed) +
+                        " vertices outside the largest); enable keep_largest_component to drop them");
+  std::vector<bool> keep_vertex (label.size ());
+  for (std::size_t i = 0; i < label.size (); ++i)
+    keep_vertex[i] = label[i] == largest || !used[i]; // isolated vertices follow their own rule
+  keepVertices (s, keep_vertex);
+  report.component_vertices_removed = removed;
+  report.notes.push_back ("kept the largest of " + std::to_string (count) + " components, removed " +
+                          std::to_string (removed) + " vertices");
+}
+
+} // namespace
+
+ValidationReport
+validateSurface (Surface& s, const ValidationOptions& options)
+{
+  ValidationReport report;
+  if (s.numVertices () == 0)
+    throw SurfaceError (where (s) + ": empty surface (0 vertices)");
+  ensureOriginalIndex (s);
+  checkFiniteCoordinates (s);
+  if (s.isPointCloud ())
+    return report;
+  checkFaceIndices (s);
+  const int degenerate = dropDegenerateFaces (s, options, report);
+  const int duplicates = dropDuplicateFaces (s, options, report);
+  if (s.numFaces () == 0)
+    throw SurfaceError (where (s) + ": no valid faces left (all " + std::to_string (degenerate + duplicates) +
+                        " faces were degenerate or duplicates)");
+  dropNonManifoldFaces (s, options, report);
+  checkOrientation (s);
+  handleIsolatedVertices (s, options, report);
+  handleComponents (s, options, report);
   return report;
 }
 

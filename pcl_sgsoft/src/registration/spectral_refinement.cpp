@@ -1,6 +1,6 @@
 #include "../blas_threads.h"
 
-#include <pcl_sgsoft/registration/descriptor_matching.h>
+#include <pcl_sgsoft/descriptors/descriptor_matching.h>
 #include <pcl_sgsoft/registration/spectral_refinement.h>
 
 #include <Eigen/Cholesky>

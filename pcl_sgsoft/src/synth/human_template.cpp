@@ -1,7 +1,7 @@
 #include <pcl_sgsoft/synth/human_template.h>
 
 #include <pcl_sgsoft/mesh/surface_io.h>
-#include <pcl_sgsoft/registration/descriptor_matching.h>
+#include <pcl_sgsoft/descriptors/descriptor_matching.h>
 #include <pcl_sgsoft/synth/augmentation.h>
 
 #include <filesystem>

@@ -1,7 +1,7 @@
 #include "../model/sgsoft_model_impl.h"
 #include "../model/threading.h"
 
-#include <pcl_sgsoft/registration/descriptor_matching.h>
+#include <pcl_sgsoft/descriptors/descriptor_matching.h>
 #include <pcl_sgsoft/train/mapped_set.h>
 #include <pcl_sgsoft/train/trainer.h>
 

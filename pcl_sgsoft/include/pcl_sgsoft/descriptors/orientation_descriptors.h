@@ -12,7 +12,7 @@
 #pragma once
 
 #include <pcl_sgsoft/mesh/surface.h>
-#include <pcl_sgsoft/registration/descriptor_matching.h>
+#include <pcl_sgsoft/descriptors/descriptor_matching.h>
 
 #include <utility>
 #include <vector>

@@ -6,7 +6,7 @@
 
 #include <pcl_sgsoft/descriptors/laplacian.h>
 #include <pcl_sgsoft/mesh/surface.h>
-#include <pcl_sgsoft/registration/descriptor_matching.h>
+#include <pcl_sgsoft/descriptors/descriptor_matching.h>
 
 #include <functional>
 #include <memory>

@@ -5,7 +5,7 @@
 #pragma once
 
 #include <pcl_sgsoft/model/model_config.h>
-#include <pcl_sgsoft/registration/descriptor_matching.h>
+#include <pcl_sgsoft/descriptors/descriptor_matching.h>
 
 #include <memory>
 #include <stdexcept>

@@ -14,7 +14,7 @@
 #pragma once
 
 #include <pcl_sgsoft/descriptors/laplacian.h>
-#include <pcl_sgsoft/registration/descriptor_matching.h>
+#include <pcl_sgsoft/descriptors/descriptor_matching.h>
 
 #include <cstdint>
 #include <vector>

@@ -5,7 +5,7 @@
 #pragma once
 
 #include <pcl_sgsoft/registration/correspondence_estimation_sgsoft.h>
-#include <pcl_sgsoft/registration/descriptor_matching.h>
+#include <pcl_sgsoft/descriptors/descriptor_matching.h>
 
 namespace pcl {
 namespace registration {

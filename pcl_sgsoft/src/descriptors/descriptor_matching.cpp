@@ -1,4 +1,4 @@
-#include <pcl_sgsoft/registration/descriptor_matching.h>
+#include <pcl_sgsoft/descriptors/descriptor_matching.h>
 
 #include "../blas_threads.h"
 
