@@ -4,10 +4,12 @@
 //
 //   sgsoft_eval --method NAME --dataset DIR [--dataset DIR ...] [--pairs N]
 //               [--save-maps OUTDIR] [--report OUT.json] [--refine] ...   (--help lists them all)
+#include "app_support.h"
 #include "cli.h"
 
 #include <pcl_sgsoft/eval/evaluation.h>
 #include <pcl_sgsoft/eval/report.h>
+#include <pcl_sgsoft/vis/line_plot.h>
 
 #include <pcl/console/print.h>
 
@@ -87,6 +89,9 @@ main (int argc, char** argv)
                   "Make the decision only for maps whose orientation score is below this (1: always)")->capture_default_str ()
       ->group (group);
   return sgsoft_apps::runApp (app, argc, argv, [&] {
+    // The error-curve PNG is rendered by VTK, which needs a display: without one, run again under
+    // xvfb-run (before any work); where neither is to be had, the PNG is left out.
+    const bool can_plot = report.empty () || sgsoft_apps::ensureDisplay (argc, argv);
     options.training_split = split == "train";
     options.map.refine = !raw;
     options.progress = !quiet;
@@ -120,8 +125,10 @@ main (int argc, char** argv)
       writeJsonReport (report, results);
       const fs::path base = fs::path (report).replace_extension ();
       std::ofstream (base.string () + ".md") << "Measured " << machineDescription () << "\n\n" << table;
-      writeCurvePlot (base.string () + ".png", results);
-      std::cerr << "report: " << report << ", " << base.string () << ".md, " << base.string () << ".png\n";
+      if (can_plot)
+        writeCurvePlot (base.string () + ".png", results);
+      std::cerr << "report: " << report << ", " << base.string () << ".md"
+                << (can_plot ? ", " + base.string () + ".png" : " (no display and no xvfb-run: no PNG)") << "\n";
     }
   });
 }

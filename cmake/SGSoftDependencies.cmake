@@ -3,8 +3,9 @@
 find_package(MPI COMPONENTS C)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PCL 1.12 REQUIRED COMPONENTS common io search kdtree features registration)
-find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOImage RenderingFreeType
-             RenderingCore RenderingOpenGL2 InteractionStyle FiltersCore)
+# VTK renders (pcl_sgsoft_vis only): scenes, and charts for the harness's error curves.
+find_package(VTK 9 REQUIRED COMPONENTS IOImage RenderingCore RenderingOpenGL2 InteractionStyle FiltersCore
+             ChartsCore ViewsContext2D RenderingContextOpenGL2)
 find_package(CGAL 5.4 REQUIRED)
 find_package(OpenMP)
 find_package(nlohmann_json 3 REQUIRED)

@@ -47,7 +47,6 @@ add_library(pcl_sgsoft SHARED
   src/eval/sgsoft_method.cpp
   src/features/sgsoft_feature.cpp
   src/point_types.cpp
-  src/eval/curve_plot.cpp
   src/eval/evaluation.cpp
   src/eval/report.cpp
   src/synth/makehuman_assets.cpp
@@ -64,8 +63,7 @@ target_include_directories(pcl_sgsoft SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 target_link_libraries(pcl_sgsoft
   PRIVATE ${CMAKE_DL_LIBS}
   PUBLIC Eigen3::Eigen ${PCL_LIBRARIES}
-  PRIVATE ${TORCH_LIBRARIES} CGAL::CGAL CGAL::Eigen3_support
-          VTK::CommonCore VTK::CommonDataModel VTK::IOImage VTK::RenderingFreeType nlohmann_json::nlohmann_json Threads::Threads BLAS::BLAS)
+  PRIVATE ${TORCH_LIBRARIES} CGAL::CGAL CGAL::Eigen3_support nlohmann_json::nlohmann_json Threads::Threads BLAS::BLAS)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(pcl_sgsoft PRIVATE OpenMP::OpenMP_CXX)
 endif()
@@ -77,9 +75,10 @@ target_compile_options(pcl_sgsoft PRIVATE -Wall -Wextra)
 
 # Rendering (windows and PNG screenshots) in its own library, so that users of the
 # core library do not need VTK's rendering and windowing modules.
-add_library(pcl_sgsoft_vis SHARED src/vis/shape_scene.cpp)
+add_library(pcl_sgsoft_vis SHARED src/vis/shape_scene.cpp src/vis/line_plot.cpp)
 add_library(pcl_sgsoft::pcl_sgsoft_vis ALIAS pcl_sgsoft_vis)
 target_link_libraries(pcl_sgsoft_vis PUBLIC pcl_sgsoft
-  PRIVATE VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::IOImage VTK::FiltersCore)
-vtk_module_autoinit(TARGETS pcl_sgsoft_vis MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+  PRIVATE VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::IOImage VTK::FiltersCore
+          VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContextOpenGL2)
+vtk_module_autoinit(TARGETS pcl_sgsoft_vis MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingContextOpenGL2)
 target_compile_options(pcl_sgsoft_vis PRIVATE -Wall -Wextra)

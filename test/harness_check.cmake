@@ -14,6 +14,12 @@ foreach(f report.json report.md report.png maps/blob0__blob1.map)
     message(FATAL_ERROR "sgsoft_eval did not write ${f}")
   endif()
 endforeach()
+# The error curves: a PNG rendered by VTK Charts (under xvfb-run when there is no display).
+file(READ ${WORK}/report.png png_magic LIMIT 8 HEX)
+file(SIZE ${WORK}/report.png png_size)
+if(NOT png_magic STREQUAL "89504e470d0a1a0a" OR png_size LESS 5000)
+  message(FATAL_ERROR "report.png is not a rendered plot (${png_size} bytes, header ${png_magic})")
+endif()
 execute_process(COMMAND ${CHECK} --dataset ${WORK}/data --maps ${WORK}/maps --report ${WORK}/report.json
                         --tolerance 0.02 RESULT_VARIABLE rc)
 if(rc)

@@ -129,7 +129,7 @@ TEST (Evaluation, MirroredOracleIsCountedAsFlipped)
   EXPECT_GT (r.mean_error, 0.1);
 }
 
-TEST (Reports, JsonMarkdownAndPlotAreWritten)
+TEST (Reports, JsonAndMarkdownAreWritten)
 {
   const std::string dir = sgsoft_test::freshDirectory ("tiny_report");
   sgsoft_test::writeTinyBenchmark (dir + "/data", 2);
@@ -137,14 +137,10 @@ TEST (Reports, JsonMarkdownAndPlotAreWritten)
   o.progress = false;
   const auto r = evaluate (FpfhMethod (), BenchmarkDataset::open (dir + "/data"), o);
   writeJsonReport (dir + "/r.json", {r});
-  writeCurvePlot (dir + "/r.png", {r});
   const std::string table = markdownTable ({r});
   EXPECT_NE (table.find ("| data | fpfh | 2 |"), std::string::npos) << table;
   EXPECT_GT (fs::file_size (dir + "/r.json"), 100u);
-  std::ifstream png (dir + "/r.png", std::ios::binary);
-  char magic[4] = {0};
-  png.read (magic, 4);
-  EXPECT_EQ (std::string (magic + 1, 3), "PNG");
+  // The PNG curves are rendered by the visualisation library: the harness check draws them.
 }
 
 TEST (DescriptorMethods, RegistryKnowsBaselinesAndNamesUnknownOnes)

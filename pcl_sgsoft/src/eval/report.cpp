@@ -1,5 +1,4 @@
 #include <pcl_sgsoft/eval/report.h>
-#include <pcl_sgsoft/eval/curve_plot.h>
 
 #include <nlohmann/json.hpp>
 
@@ -91,22 +90,6 @@ markdownTable (const std::vector<DatasetResult>& results)
     s << " | " << std::setprecision (3) << r.median_seconds << " |\n";
   }
   return s.str ();
-}
-
-void
-writeCurvePlot (const std::string& path, const std::vector<DatasetResult>& results)
-{
-  std::vector<PlotSeries> series;
-  for (const auto& r : results)
-  {
-    PlotSeries p;
-    p.label = r.dataset + " " + r.method;
-    for (double t : r.thresholds)
-      p.x.push_back (100.0 * t);
-    p.y = r.curve;
-    series.push_back (p);
-  }
-  drawLinePlot (path, series, "geodesic error / sqrt(area), x100", "fraction of correspondences");
 }
 
 } // namespace sgsoft

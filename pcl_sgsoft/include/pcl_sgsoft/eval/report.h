@@ -1,6 +1,6 @@
 /**
  * \file report.h
- * \brief Benchmark reports: JSON, a Markdown table and a PNG plot of the error curves.
+ * \brief Benchmark reports: JSON and a Markdown table (the PNG curves: vis/line_plot.h).
  */
 #pragma once
 
@@ -19,11 +19,6 @@ writeJsonReport (const std::string& path, const std::vector<DatasetResult>& resu
 /** \brief A Markdown table: dataset, method, pairs, mean and median error x100, flip rate, time per pair. */
 std::string
 markdownTable (const std::vector<DatasetResult>& results);
-
-/** \brief Draws the cumulative error curves (fraction of correspondences under each
- * threshold) into a PNG, one colour per result. Rendered in software, no display needed. */
-void
-writeCurvePlot (const std::string& path, const std::vector<DatasetResult>& results);
 
 /** \brief Date, host and core count, for stamping reports. */
 std::string
