@@ -39,6 +39,21 @@ splitCommas (const std::string& s)
   return out;
 }
 
+/** OUT.json, OUT.md and (when a display can be had) OUT.png. */
+void
+writeReports (const std::string& report, const std::vector<DatasetResult>& results, bool can_plot)
+{
+  if (fs::path (report).has_parent_path ())
+    fs::create_directories (fs::path (report).parent_path ());
+  writeJsonReport (report, results);
+  const fs::path base = fs::path (report).replace_extension ();
+  std::ofstream (base.string () + ".md") << "Measured " << machineDescription () << "\n\n" << markdownTable (results);
+  if (can_plot)
+    writeCurvePlot (base.string () + ".png", results);
+  std::cerr << "report: " << report << ", " << base.string () << ".md"
+            << (can_plot ? ", " + base.string () + ".png" : " (no display and no xvfb-run: no PNG)") << "\n";
+}
+
 } // namespace
 
 int
@@ -116,19 +131,8 @@ main (int argc, char** argv)
         o.save_maps_dir = datasets.size () > 1 ? (fs::path (maps) / dataset.name).string () : maps;
       results.push_back (evaluate (*method, dataset, o));
     }
-    const std::string table = markdownTable (results);
-    std::cout << table;
+    std::cout << markdownTable (results);
     if (!report.empty ())
-    {
-      if (fs::path (report).has_parent_path ())
-        fs::create_directories (fs::path (report).parent_path ());
-      writeJsonReport (report, results);
-      const fs::path base = fs::path (report).replace_extension ();
-      std::ofstream (base.string () + ".md") << "Measured " << machineDescription () << "\n\n" << table;
-      if (can_plot)
-        writeCurvePlot (base.string () + ".png", results);
-      std::cerr << "report: " << report << ", " << base.string () << ".md"
-                << (can_plot ? ", " + base.string () + ".png" : " (no display and no xvfb-run: no PNG)") << "\n";
-    }
+      writeReports (report, results, can_plot);
   });
 }

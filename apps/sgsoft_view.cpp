@@ -39,6 +39,68 @@ normalise (Surface& s)
   s.vertices /= std::max (1e-12, (hi - lo).maxCoeff ());
 }
 
+/** The two shapes and a map read from a file, with the target -> source direction the colours
+ * need: the nearest source vertex mapped onto each target vertex's position. */
+sgsoft_apps::MatchedShapes
+shapesWithMapFile (const std::string& source_path, const std::string& target_path, const std::string& map_path)
+{
+  sgsoft_apps::MatchedShapes m;
+  m.source = loadSurface (source_path);
+  m.target = loadSurface (target_path);
+  m.source_to_target = readMap (map_path);
+  if (static_cast<int> (m.source_to_target.size ()) != m.source.numVertices ())
+    throw std::runtime_error (map_path + ": " + std::to_string (m.source_to_target.size ()) + " lines for a source with " +
+                              std::to_string (m.source.numVertices ()) + " vertices");
+  for (int t : m.source_to_target)
+    if (t < 0 || t >= m.target.numVertices ())
+      throw std::runtime_error (map_path + ": target vertex " + std::to_string (t) + " out of range");
+  DescriptorMatrix target_points = m.target.vertices.cast<float> ();
+  DescriptorMatrix mapped (m.source.numVertices (), 3);
+  for (int i = 0; i < m.source.numVertices (); ++i)
+    mapped.row (i) = m.target.vertices.row (m.source_to_target[static_cast<std::size_t> (i)]).cast<float> ();
+  m.target_to_source = exactNearestNeighbours (target_points, mapped, DescriptorMetric::Euclidean).index;
+  return m;
+}
+
+/** The source (as shown) coloured by the geodesic error of its matches under the ground truth
+ * \a gt; vertices outside the ground truth show the error of their nearest ground-truth vertex. */
+SceneShape
+errorHeatMap (const sgsoft_apps::MatchedShapes& m, const Surface& shown_source, const std::vector<std::string>& gt)
+{
+  const auto errors = sgsoft_apps::groundTruthErrors (m, gt[0], gt[1]);
+  std::cout << "mean geodesic error x100: " << 100.0 * mean (errors) << "\n";
+  const auto source_gt = readVts (gt[0]);
+  DescriptorMatrix gt_points (static_cast<Eigen::Index> (source_gt.size ()), 3);
+  for (std::size_t k = 0; k < source_gt.size (); ++k)
+    gt_points.row (static_cast<Eigen::Index> (k)) = m.source.vertices.row (source_gt[k]).cast<float> ();
+  const auto nearest = exactNearestNeighbours (m.source.vertices.cast<float> (), gt_points, DescriptorMetric::Euclidean);
+  std::vector<double> per_vertex (static_cast<std::size_t> (m.source.numVertices ()));
+  for (std::size_t v = 0; v < per_vertex.size (); ++v)
+    per_vertex[v] = errors[static_cast<std::size_t> (nearest.index[v])];
+  SceneShape heat;
+  heat.surface = shown_source;
+  heat.colours = heatColours (per_vertex, 0.2);
+  return heat;
+}
+
+/** Lines from \a wanted source vertices, spread deterministically, to their matches. */
+std::vector<SceneLine>
+sampleLines (const sgsoft_apps::MatchedShapes& m, const SceneShape& src, const SceneShape& tgt, int wanted)
+{
+  std::vector<SceneLine> lines;
+  for (int k = 0; k < wanted && m.source.numVertices () > 0; ++k)
+  {
+    const int s = static_cast<int> ((static_cast<long> (k) * 7919) % m.source.numVertices ());
+    const int t = m.source_to_target[static_cast<std::size_t> (s)];
+    SceneLine l;
+    l.from = src.surface.vertices.row (s) + src.offset;
+    l.to = tgt.surface.vertices.row (t) + tgt.offset;
+    l.colour = src.colours.row (s);
+    lines.push_back (l);
+  }
+  return lines;
+}
+
 } // namespace
 
 int
@@ -68,23 +130,7 @@ main (int argc, char** argv)
 
     sgsoft_apps::MatchedShapes m;
     if (!map_path.empty ())
-    {
-      m.source = loadSurface (source_path);
-      m.target = loadSurface (target_path);
-      m.source_to_target = readMap (map_path);
-      if (static_cast<int> (m.source_to_target.size ()) != m.source.numVertices ())
-        throw std::runtime_error (map_path + ": " + std::to_string (m.source_to_target.size ()) +
-                                  " lines for a source with " + std::to_string (m.source.numVertices ()) + " vertices");
-      for (int t : m.source_to_target)
-        if (t < 0 || t >= m.target.numVertices ())
-          throw std::runtime_error (map_path + ": target vertex " + std::to_string (t) + " out of range");
-      // Target colours need target -> source: the nearest source vertex mapped onto each target vertex's position.
-      DescriptorMatrix target_points = m.target.vertices.cast<float> ();
-      DescriptorMatrix mapped (m.source.numVertices (), 3);
-      for (int i = 0; i < m.source.numVertices (); ++i)
-        mapped.row (i) = m.target.vertices.row (m.source_to_target[static_cast<std::size_t> (i)]).cast<float> ();
-      m.target_to_source = exactNearestNeighbours (target_points, mapped, DescriptorMetric::Euclidean).index;
-    }
+      m = shapesWithMapFile (source_path, target_path, map_path);
     else
       m = sgsoft_apps::matchFiles (source_path, target_path, *sgsoft_apps::loadModelOrDefault (model_path),
                                    sgsoft_apps::mapOptions (map_flags),
@@ -103,38 +149,11 @@ main (int argc, char** argv)
     shapes[1].offset.x () = 0.5 * width (shapes[0].surface) + 0.5 * width (shapes[1].surface) + gap;
     if (!gt.empty ())
     {
-      const auto errors = sgsoft_apps::groundTruthErrors (m, gt[0], gt[1]);
-      std::cout << "mean geodesic error x100: " << 100.0 * mean (errors) << "\n";
-      // Per source vertex: the error of the ground-truth line that uses it; vertices outside
-      // the ground truth show the error of their nearest ground-truth vertex.
-      const auto source_gt = readVts (gt[0]);
-      DescriptorMatrix gt_points (static_cast<Eigen::Index> (source_gt.size ()), 3);
-      for (std::size_t k = 0; k < source_gt.size (); ++k)
-        gt_points.row (static_cast<Eigen::Index> (k)) = m.source.vertices.row (source_gt[k]).cast<float> ();
-      const auto nearest = exactNearestNeighbours (m.source.vertices.cast<float> (), gt_points, DescriptorMetric::Euclidean);
-      std::vector<double> per_vertex (static_cast<std::size_t> (m.source.numVertices ()));
-      for (std::size_t v = 0; v < per_vertex.size (); ++v)
-        per_vertex[v] = errors[static_cast<std::size_t> (nearest.index[v])];
-      SceneShape heat;
-      heat.surface = shapes[0].surface;
-      heat.colours = heatColours (per_vertex, 0.2);
+      SceneShape heat = errorHeatMap (m, shapes[0].surface, gt);
       heat.offset.x () = -(width (shapes[0].surface) + gap);
       shapes.insert (shapes.begin (), heat);
     }
-    std::vector<SceneLine> lines;
-    const int wanted = lines_wanted;
-    const SceneShape& src = shapes[shapes.size () - 2];
-    const SceneShape& tgt = shapes.back ();
-    for (int k = 0; k < wanted && m.source.numVertices () > 0; ++k)
-    {
-      const int s = static_cast<int> ((static_cast<long> (k) * 7919) % m.source.numVertices ()); // spread, deterministic
-      const int t = m.source_to_target[static_cast<std::size_t> (s)];
-      SceneLine l;
-      l.from = src.surface.vertices.row (s) + src.offset;
-      l.to = tgt.surface.vertices.row (t) + tgt.offset;
-      l.colour = src.colours.row (s);
-      lines.push_back (l);
-    }
+    const std::vector<SceneLine> lines = sampleLines (m, shapes[shapes.size () - 2], shapes.back (), lines_wanted);
     SceneOptions o;
     o.title = "sgsoft_view: " + source_path + " -> " + target_path;
     if (size.size () == 2)

@@ -108,8 +108,11 @@ readMap (const std::string& path)
   return std::vector<int> (values.begin (), values.end ());
 }
 
-DatasetResult
-evaluate (const DescriptorMethod& method, const BenchmarkDataset& dataset, const EvaluationOptions& options)
+namespace {
+
+/** The pairs \a options select, in a stable order. */
+std::vector<ShapePair>
+selectedPairs (const BenchmarkDataset& dataset, const EvaluationOptions& options)
 {
   std::vector<ShapePair> pairs = options.training_split ? dataset.trainingPairs () : dataset.testPairs ();
   if (!options.classes.empty ())
@@ -124,140 +127,121 @@ evaluate (const DescriptorMethod& method, const BenchmarkDataset& dataset, const
   pairs = evenlySpacedPairs (pairs, options.max_pairs);
   if (pairs.empty ())
     throw std::runtime_error (dataset.root + ": no pairs to evaluate with these options");
-  if (!options.save_maps_dir.empty ())
-    fs::create_directories (options.save_maps_dir);
+  return pairs;
+}
 
-  DatasetResult result;
-  result.method = method.name ();
-  result.dataset = dataset.name;
-  result.thresholds = defaultCurveThresholds ();
-
-  // Pairs sharing a target run together, so each all-pairs matrix is loaded once.
+/** Pair indices with pairs sharing a target together, so each all-pairs matrix is loaded once. */
+std::vector<std::size_t>
+orderByTarget (const std::vector<ShapePair>& pairs)
+{
   std::vector<std::size_t> order (pairs.size ());
   for (std::size_t i = 0; i < order.size (); ++i)
     order[i] = i;
   std::stable_sort (order.begin (), order.end (),
                     [&] (std::size_t a, std::size_t b) { return pairs[a].target < pairs[b].target; });
+  return order;
+}
 
-  const GeodesicDistanceCache cache (options.cache_dir);
-  std::map<int, ShapeData> shapes;
-  auto shapeData = [&] (int index) -> ShapeData& {
-    auto it = shapes.find (index);
-    if (it != shapes.end ())
+/** Each shape loaded and described once, on first use. */
+class ShapeStore
+{
+public:
+  ShapeStore (const DescriptorMethod& method, const BenchmarkDataset& dataset, const EvaluationOptions& options)
+    : method_ (method), dataset_ (dataset), options_ (options)
+  {}
+
+  ShapeData&
+  operator[] (int index)
+  {
+    auto it = shapes_.find (index);
+    if (it != shapes_.end ())
       return it->second;
-    const auto& info = dataset.shapes[static_cast<std::size_t> (index)];
+    ShapeData& stored = shapes_.emplace (index, load (dataset_.shapes[static_cast<std::size_t> (index)])).first->second;
+    stored.shape.surface = &stored.surface; // the map's nodes do not move
+    return stored;
+  }
+
+private:
+  ShapeData
+  load (const BenchmarkShape& info) const
+  {
     ShapeData d;
     d.surface = loadSurface (info.mesh_path);
-    if (options.random_rotation_seed != 0)
-      d.surface = randomlyRotated (d.surface, options.random_rotation_seed ^ std::hash<std::string> () (info.name));
+    if (options_.random_rotation_seed != 0)
+      d.surface = randomlyRotated (d.surface, options_.random_rotation_seed ^ std::hash<std::string> () (info.name));
     d.gt = readVts (info.gt_path);
-    if (!info.sym_gt_path.empty ())
-      d.sym_gt = readVts (info.sym_gt_path);
-    else
-      d.sym_gt = info.derived_sym_gt;
+    d.sym_gt = info.sym_gt_path.empty () ? info.derived_sym_gt : readVts (info.sym_gt_path);
     const auto start = Clock::now ();
-    ShapeDescription description = method.describe (d.surface, basisSizeFor (options.map));
+    ShapeDescription description = method_.describe (d.surface, basisSizeFor (options_.map));
     d.descriptor_seconds = secondsSince (start);
     if (description.descriptors.rows () != d.surface.numVertices ())
-      throw std::runtime_error (method.name () + " returned " + std::to_string (description.descriptors.rows ()) +
+      throw std::runtime_error (method_.name () + " returned " + std::to_string (description.descriptors.rows ()) +
                                 " descriptors for " + info.mesh_path + " with " +
                                 std::to_string (d.surface.numVertices ()) + " vertices");
     d.shape.descriptors = std::move (description.descriptors);
     d.shape.basis = std::move (description.basis);
     d.mirrored = std::move (description.mirrored);
-    ShapeData& stored = shapes.emplace (index, std::move (d)).first->second;
-    stored.shape.surface = &stored.surface;
-    return stored;
-  };
-
-  std::vector<double> all_errors, all_raw_errors;
-  std::vector<PairResult> pair_results (pairs.size ());
-  int current_target = -1;
-  std::shared_ptr<const DistanceMatrix> target_distances;
-  double target_sqrt_area = 1.0;
-  const auto run_start = Clock::now ();
-  std::size_t done = 0;
-  for (std::size_t i : order)
-  {
-    const ShapePair& p = pairs[i];
-    const auto& src_info = dataset.shapes[static_cast<std::size_t> (p.source)];
-    const auto& tgt_info = dataset.shapes[static_cast<std::size_t> (p.target)];
-    ShapeData& src = shapeData (p.source);
-    ShapeData& tgt = shapeData (p.target);
-    if (p.target != current_target)
-    {
-      target_distances = cache.allPairs (tgt_info.mesh_path, tgt.surface, [&] (int d, int n) {
-        if (options.progress && d == n)
-          std::cerr << "  geodesics of " << tgt_info.name << ": " << n << " sources solved\n";
-      });
-      target_sqrt_area = std::sqrt (totalArea (tgt.surface));
-      current_target = p.target;
-    }
-
-    DenseMapOptions map_options = options.map;
-    map_options.metric = method.metric ();
-    MirroredDescriptors mirrored;
-    if (src.mirrored)
-      mirrored = [&src] {
-        if (src.mirrored_descriptors.rows () == 0)
-          src.mirrored_descriptors = src.mirrored ();
-        return src.mirrored_descriptors;
-      };
-    const auto match_start = Clock::now ();
-    const DenseMap map = denseMap (src.shape, tgt.shape, map_options, mirrored);
-    const double match_seconds = secondsSince (match_start);
-
-    PairResult& r = pair_results[i];
-    r.source = src_info.name;
-    r.target = tgt_info.name;
-    r.seconds = src.descriptor_seconds + tgt.descriptor_seconds + match_seconds;
-    const auto errors = geodesicErrors (*target_distances, target_sqrt_area, map.source_to_target, src.gt, tgt.gt);
-    r.mean_error = mean (errors);
-    const auto raw_errors = geodesicErrors (*target_distances, target_sqrt_area, map.raw, src.gt, tgt.gt);
-    r.raw_mean_error = mean (raw_errors);
-    all_raw_errors.insert (all_raw_errors.end (), raw_errors.begin (), raw_errors.end ());
-    r.orientation = map.orientation;
-    r.tried_alternative = map.tried_alternative;
-    r.choice = map.choice;
-    if (map.tried_alternative)
-    {
-      auto other = map.others.begin ();
-      for (int c = 0; c < 3; ++c)
-      {
-        const auto& candidate = c == static_cast<int> (map.choice) ? map.source_to_target : *other++;
-        r.candidate_mean_errors.push_back (
-            mean (geodesicErrors (*target_distances, target_sqrt_area, candidate, src.gt, tgt.gt)));
-      }
-    }
-    all_errors.insert (all_errors.end (), errors.begin (), errors.end ());
-    if (!src.sym_gt.empty ())
-      scoreFlip (*target_distances, target_sqrt_area, map.source_to_target, src, tgt, r);
-    if (!options.save_maps_dir.empty ())
-      writeMap ((fs::path (options.save_maps_dir) / (r.source + "__" + r.target + ".map")).string (),
-                map.source_to_target);
-
-    ++done;
-    if (options.progress)
-    {
-      const double elapsed = secondsSince (run_start);
-      std::ostringstream line;
-      line << "[" << done << "/" << pairs.size () << "] " << method.name () << " " << r.source << " -> " << r.target
-           << "  error x100 " << std::fixed << std::setprecision (2) << 100.0 * r.mean_error;
-      if (options.map.refine)
-        line << "  raw " << 100.0 * r.raw_mean_error;
-      line << (r.choice == MapChoice::Mirrored ? "  (mirror chosen)" : "")
-           << (r.choice == MapChoice::Combined ? "  (combined chosen)" : "") << (r.flipped ? "  (flipped)" : "") << "  ETA "
-           << formatEta (elapsed / static_cast<double> (done) * static_cast<double> (pairs.size () - done));
-      std::cerr << line.str () << "\n";
-    }
+    return d;
   }
 
-  result.pairs = pair_results;
-  result.mean_error = mean (all_errors);
-  result.median_error = median (all_errors);
-  result.raw_mean_error = mean (all_raw_errors);
-  result.raw_median_error = median (all_raw_errors);
-  result.curve = errorCurve (all_errors, result.thresholds);
+  const DescriptorMethod& method_;
+  const BenchmarkDataset& dataset_;
+  const EvaluationOptions& options_;
+  std::map<int, ShapeData> shapes_;
+};
+
+/** The mirrored descriptors of \a src, computed once however many pairs ask. */
+MirroredDescriptors
+cachedMirror (ShapeData& src)
+{
+  if (!src.mirrored)
+    return {};
+  return [&src] {
+    if (src.mirrored_descriptors.rows () == 0)
+      src.mirrored_descriptors = src.mirrored ();
+    return src.mirrored_descriptors;
+  };
+}
+
+/** The error of each candidate of the left-right decision, in MapChoice order. */
+std::vector<double>
+candidateErrors (const DenseMap& map, const DistanceMatrix& distances, double sqrt_area, const ShapeData& src,
+                 const ShapeData& tgt)
+{
+  std::vector<double> out;
+  auto other = map.others.begin ();
+  for (int c = 0; c < 3; ++c)
+  {
+    const auto& candidate = c == static_cast<int> (map.choice) ? map.source_to_target : *other++;
+    out.push_back (mean (geodesicErrors (distances, sqrt_area, candidate, src.gt, tgt.gt)));
+  }
+  return out;
+}
+
+void
+printProgress (const PairResult& r, const std::string& method, bool refined, std::size_t done, std::size_t total,
+               double elapsed)
+{
+  std::ostringstream line;
+  line << "[" << done << "/" << total << "] " << method << " " << r.source << " -> " << r.target << "  error x100 "
+       << std::fixed << std::setprecision (2) << 100.0 * r.mean_error;
+  if (refined)
+    line << "  raw " << 100.0 * r.raw_mean_error;
+  line << (r.choice == MapChoice::Mirrored ? "  (mirror chosen)" : "")
+       << (r.choice == MapChoice::Combined ? "  (combined chosen)" : "") << (r.flipped ? "  (flipped)" : "") << "  ETA "
+       << formatEta (elapsed / static_cast<double> (done) * static_cast<double> (total - done));
+  std::cerr << line.str () << "\n";
+}
+
+/** Means, medians, curve, flip rate and timing over the pairs. */
+void
+summarise (DatasetResult& result, const std::vector<double>& errors, const std::vector<double>& raw_errors)
+{
+  result.mean_error = mean (errors);
+  result.median_error = median (errors);
+  result.raw_mean_error = mean (raw_errors);
+  result.raw_median_error = median (raw_errors);
+  result.curve = errorCurve (errors, result.thresholds);
   std::vector<double> seconds;
   int flipped = 0, with_sym = 0;
   for (const auto& r : result.pairs)
@@ -274,6 +258,75 @@ evaluate (const DescriptorMethod& method, const BenchmarkDataset& dataset, const
   result.flip_rate = with_sym > 0 ? static_cast<double> (flipped) / with_sym : -1.0;
   result.median_seconds = median (seconds);
   result.mean_seconds = mean (seconds);
+}
+
+} // namespace
+
+DatasetResult
+evaluate (const DescriptorMethod& method, const BenchmarkDataset& dataset, const EvaluationOptions& options)
+{
+  const std::vector<ShapePair> pairs = selectedPairs (dataset, options);
+  if (!options.save_maps_dir.empty ())
+    fs::create_directories (options.save_maps_dir);
+  DatasetResult result;
+  result.method = method.name ();
+  result.dataset = dataset.name;
+  result.thresholds = defaultCurveThresholds ();
+  result.pairs.resize (pairs.size ());
+
+  const GeodesicDistanceCache cache (options.cache_dir);
+  ShapeStore shapes (method, dataset, options);
+  DenseMapOptions map_options = options.map;
+  map_options.metric = method.metric ();
+  std::vector<double> all_errors, all_raw_errors;
+  int current_target = -1;
+  std::shared_ptr<const DistanceMatrix> target_distances;
+  double target_sqrt_area = 1.0;
+  const auto run_start = Clock::now ();
+  std::size_t done = 0;
+  for (std::size_t i : orderByTarget (pairs))
+  {
+    const ShapePair& p = pairs[i];
+    const auto& tgt_info = dataset.shapes[static_cast<std::size_t> (p.target)];
+    ShapeData& src = shapes[p.source];
+    ShapeData& tgt = shapes[p.target];
+    if (p.target != current_target)
+    {
+      target_distances = cache.allPairs (tgt_info.mesh_path, tgt.surface, [&] (int d, int n) {
+        if (options.progress && d == n)
+          std::cerr << "  geodesics of " << tgt_info.name << ": " << n << " sources solved\n";
+      });
+      target_sqrt_area = std::sqrt (totalArea (tgt.surface));
+      current_target = p.target;
+    }
+    const auto match_start = Clock::now ();
+    const DenseMap map = denseMap (src.shape, tgt.shape, map_options, cachedMirror (src));
+
+    PairResult& r = result.pairs[i];
+    r.source = dataset.shapes[static_cast<std::size_t> (p.source)].name;
+    r.target = tgt_info.name;
+    r.seconds = src.descriptor_seconds + tgt.descriptor_seconds + secondsSince (match_start);
+    const auto errors = geodesicErrors (*target_distances, target_sqrt_area, map.source_to_target, src.gt, tgt.gt);
+    const auto raw_errors = geodesicErrors (*target_distances, target_sqrt_area, map.raw, src.gt, tgt.gt);
+    r.mean_error = mean (errors);
+    r.raw_mean_error = mean (raw_errors);
+    all_errors.insert (all_errors.end (), errors.begin (), errors.end ());
+    all_raw_errors.insert (all_raw_errors.end (), raw_errors.begin (), raw_errors.end ());
+    r.orientation = map.orientation;
+    r.tried_alternative = map.tried_alternative;
+    r.choice = map.choice;
+    if (map.tried_alternative)
+      r.candidate_mean_errors = candidateErrors (map, *target_distances, target_sqrt_area, src, tgt);
+    if (!src.sym_gt.empty ())
+      scoreFlip (*target_distances, target_sqrt_area, map.source_to_target, src, tgt, r);
+    if (!options.save_maps_dir.empty ())
+      writeMap ((fs::path (options.save_maps_dir) / (r.source + "__" + r.target + ".map")).string (),
+                map.source_to_target);
+    ++done;
+    if (options.progress)
+      printProgress (r, method.name (), options.map.refine, done, pairs.size (), secondsSince (run_start));
+  }
+  summarise (result, all_errors, all_raw_errors);
   return result;
 }
 

@@ -198,6 +198,222 @@ formatDuration (double seconds)
 
 } // namespace
 
+namespace {
+
+/** The training shapes (registered ones first, then from mapped_begin the synthetic ones carried
+ * onto the registered template), the validation shapes and the template. */
+struct RunData
+{
+  TrainingTemplate tmpl;
+  std::vector<AnchoredShape> train, val;
+  std::size_t mapped_begin = 0;
+};
+
+RunData
+loadAllRunData (const TrainConfig& c)
+{
+  RunData d;
+  loadRunData (c, d.tmpl, d.train, d.val);
+  d.mapped_begin = d.train.size ();
+  if (!c.mapped_set.template_map.empty ())
+  {
+    auto mapped = loadMappedSet (c.mapped_set, c.model.inputs, d.tmpl);
+    std::move (mapped.begin (), mapped.end (), std::back_inserter (d.train));
+  }
+  std::cerr << "template " << d.tmpl.name << ": " << d.tmpl.surface.numVertices () << " vertices, "
+            << d.tmpl.parts.count () << " parts, field " << d.tmpl.field.weights.nonZeros () << " non-zeros; "
+            << d.train.size () << " training and " << d.val.size () << " validation shapes\n";
+  return d;
+}
+
+TemplateTensors
+templateTensors (const TrainingTemplate& tmpl)
+{
+  TemplateTensors tt;
+  tt.part_labels = torch::tensor (std::vector<int64_t> (tmpl.parts.labels.begin (), tmpl.parts.labels.end ()), torch::kLong);
+  tt.mirror_part = torch::tensor (std::vector<int64_t> (tmpl.parts.mirror.begin (), tmpl.parts.mirror.end ()), torch::kLong);
+  tt.lateral_part = tt.mirror_part != torch::arange (tmpl.parts.count (), torch::kLong);
+  tt.field = &tmpl.field;
+  return tt;
+}
+
+/** Input standardisation from the training shapes, accumulated shape by shape in double
+ * (concatenating every vertex of a 2500-shape set first would take 4 GB). */
+void
+standardiseInputs (SGSoftNetwork& net, const std::vector<InputTensors>& train)
+{
+  torch::NoGradGuard no_grad;
+  torch::Tensor sum, sum_sq;
+  double count = 0;
+  for (const auto& t : train)
+  {
+    const auto f = t.features.to (torch::kDouble);
+    sum = sum.defined () ? sum + f.sum (0) : f.sum (0);
+    sum_sq = sum_sq.defined () ? sum_sq + f.square ().sum (0) : f.square ().sum (0);
+    count += static_cast<double> (f.size (0));
+  }
+  const auto mean = sum / count;
+  const auto variance = ((sum_sq - count * mean.square ()) / std::max (1.0, count - 1.0)).clamp_min (0.0);
+  net->input_mean.copy_ (mean.to (torch::kFloat));
+  net->input_std.copy_ (variance.sqrt ().to (torch::kFloat).clamp_min (1e-6));
+}
+
+/** A continuation keeps the standardisation its model was trained with. */
+void
+startFrom (const std::string& init_model, SGSoftModel& model)
+{
+  const auto init = SGSoftModel::load (init_model); // its errors name the file
+  try
+  {
+    model.copyParametersFrom (*init);
+  }
+  catch (const ModelError& e)
+  {
+    throw ModelError (init_model + " (init_model): " + e.what ());
+  }
+  std::cerr << "starting from " << init_model << "\n";
+}
+
+/** The step a checkpoint was written at, with the network and optimiser restored from it. */
+int
+resumeFrom (const fs::path& checkpoint, SGSoftNetwork& net, torch::optim::AdamW& optimizer)
+{
+  torch::serialize::InputArchive archive;
+  archive.load_from (checkpoint.string ());
+  torch::serialize::InputArchive net_archive, opt_archive;
+  archive.read ("network", net_archive);
+  archive.read ("optimizer", opt_archive);
+  net->load (net_archive);
+  optimizer.load (opt_archive);
+  c10::IValue s;
+  archive.read ("step", s);
+  std::cerr << "resuming from " << checkpoint << " at step " << s.toInt () << "\n";
+  return static_cast<int> (s.toInt ());
+}
+
+/** Written to a temporary name and renamed, so a kill never leaves half a checkpoint. */
+void
+saveCheckpoint (const fs::path& checkpoint, int step, SGSoftNetwork& net, torch::optim::AdamW& optimizer,
+                const SGSoftModel& model)
+{
+  torch::serialize::OutputArchive archive, net_archive, opt_archive;
+  net->save (net_archive);
+  optimizer.save (opt_archive);
+  archive.write ("network", net_archive);
+  archive.write ("optimizer", opt_archive);
+  archive.write ("step", c10::IValue (static_cast<int64_t> (step)));
+  archive.save_to (checkpoint.string () + ".part");
+  fs::rename (checkpoint.string () + ".part", checkpoint);
+  model.save ((checkpoint.parent_path () / "latest.sgsoft").string ());
+}
+
+void
+saveSnapshot (const TrainConfig& c, int step, const SGSoftModel& model)
+{
+  const fs::path dir = fs::path (c.checkpoint_dir) / "snapshots";
+  fs::create_directories (dir);
+  char name[32];
+  std::snprintf (name, sizeof name, "step_%06d.sgsoft", step);
+  model.save ((dir / name).string ());
+}
+
+/** The shape a step trains on: synthetic ones (from mapped_begin) with probability
+ * mapped_set.fraction, whatever the sizes of the two pools. */
+std::size_t
+drawShape (const TrainConfig& c, const RunData& d, std::mt19937_64& rng)
+{
+  if (d.mapped_begin < d.train.size () && d.mapped_begin > 0)
+    return std::uniform_real_distribution<double> (0.0, 1.0) (rng) < c.mapped_set.fraction
+               ? d.mapped_begin + rng () % (d.train.size () - d.mapped_begin)
+               : rng () % d.mapped_begin;
+  return rng () % d.train.size ();
+}
+
+/** Up to sample_vertices anchored vertices of \a shape, and their template vertices. */
+void
+sampleAnchored (const TrainConfig& c, const AnchoredShape& shape, std::mt19937_64& rng, std::vector<int>& anchored,
+                std::vector<int>& template_vertices)
+{
+  anchored.clear ();
+  for (std::size_t v = 0; v < shape.anchor.size (); ++v)
+    if (shape.anchor[v] >= 0)
+      anchored.push_back (static_cast<int> (v));
+  std::shuffle (anchored.begin (), anchored.end (), rng);
+  anchored.resize (std::min<std::size_t> (anchored.size (), static_cast<std::size_t> (c.sample_vertices)));
+  template_vertices.clear ();
+  for (int v : anchored)
+    template_vertices.push_back (shape.anchor[static_cast<std::size_t> (v)]);
+}
+
+/** One draw picks which left-right cue this step drops, if any, so a step keeps at least one:
+ * the handedness channels (held at their mean) or the centre directions (zeroed). */
+void
+dropCues (const TrainConfig& c, const SGSoftNetwork& net, const torch::Tensor& handedness_columns,
+          std::mt19937_64& rng, InputTensors& in)
+{
+  const double cue_draw = c.handedness_dropout > 0.0 || c.direction_dropout > 0.0
+                              ? std::uniform_real_distribution<double> (0.0, 1.0) (rng)
+                              : 1.0;
+  if (cue_draw < c.handedness_dropout)
+  {
+    in.features = in.features.clone ();
+    in.features.index_copy_ (1, handedness_columns,
+                             net->input_mean.index_select (0, handedness_columns)
+                                 .expand ({in.features.size (0), handedness_columns.size (0)}));
+  }
+  else if (cue_draw < c.handedness_dropout + c.direction_dropout)
+  {
+    in.centre_directions = torch::zeros_like (in.centre_directions);
+    in.direction_means = torch::zeros_like (in.direction_means);
+    in.seen_means = torch::zeros_like (in.seen_means);
+  }
+}
+
+/** The loss terms averaged over the steps since the last progress line. */
+struct LossWindow
+{
+  double total = 0, soft = 0, part = 0, sym = 0;
+  int steps = 0;
+
+  void
+  add (const LossTerms& l)
+  {
+    total += l.total.item<double> ();
+    soft += l.soft.item<double> ();
+    part += l.part.item<double> ();
+    sym += l.sym.item<double> ();
+    ++steps;
+  }
+
+  void
+  print (const TrainConfig& c, int step, double per_step) const
+  {
+    std::cerr << "\rstep " << step << "/" << c.steps << std::fixed << std::setprecision (3) << "  loss " << total / steps
+              << "  soft " << soft / steps << "  part " << part / steps << "  sym " << sym / steps << "  lr "
+              << std::scientific << std::setprecision (2) << learningRate (c, step) << std::fixed << "  "
+              << std::setprecision (2) << per_step << " s/step  ETA " << formatDuration (per_step * (c.steps - step))
+              << std::defaultfloat << "   " << std::flush;
+  }
+};
+
+std::string
+runMetadata (const TrainConfig& c, const TrainingTemplate& tmpl, int step, const TrainResult& result)
+{
+  nlohmann::json meta{{"template", tmpl.name},
+                      {"dataset", c.data.dataset},
+                      {"training_shapes", c.data.shapes.size ()},
+                      {"validation_shapes", c.validation_shapes},
+                      {"steps", step},
+                      {"seed", c.seed},
+                      {"validation_error_x100", result.validation_error >= 0 ? 100.0 * result.validation_error : -1.0},
+                      {"seconds_this_run", result.seconds}};
+  if (!c.init_model.empty ())
+    meta["init_model"] = c.init_model; // steps counts this run only: the model continues that one
+  return meta.dump ();
+}
+
+} // namespace
+
 TrainResult
 trainModel (const TrainConfig& c, bool restart)
 {
@@ -211,102 +427,27 @@ trainModel (const TrainConfig& c, bool restart)
   if (fs::path (c.output).has_parent_path ())
     fs::create_directories (fs::path (c.output).parent_path ());
 
-  TrainingTemplate tmpl;
-  std::vector<AnchoredShape> train, val;
-  loadRunData (c, tmpl, train, val);
-  // Shapes from mapped_begin on are synthetic ones carried onto the registered template; steps draw
-  // them with probability mapped_set.fraction, whatever the sizes of the two pools.
-  const std::size_t mapped_begin = train.size ();
-  if (!c.mapped_set.template_map.empty ())
-  {
-    auto mapped = loadMappedSet (c.mapped_set, c.model.inputs, tmpl);
-    std::move (mapped.begin (), mapped.end (), std::back_inserter (train));
-  }
-  std::cerr << "template " << tmpl.name << ": " << tmpl.surface.numVertices () << " vertices, " << tmpl.parts.count ()
-            << " parts, field " << tmpl.field.weights.nonZeros () << " non-zeros; " << train.size () << " training and "
-            << val.size () << " validation shapes\n";
-
+  RunData data = loadAllRunData (c);
   std::vector<InputTensors> train_t, val_t;
-  for (auto& s : train)
+  for (auto& s : data.train)
   {
     train_t.push_back (toTensors (s.inputs));
     s.inputs = ShapeInputs (); // the tensors hold them from here on: half the memory of a large set
   }
-  for (const auto& s : val)
+  for (const auto& s : data.val)
     val_t.push_back (toTensors (s.inputs));
-  const InputTensors tmpl_t = toTensors (tmpl.inputs);
-
-  TemplateTensors tt;
-  tt.part_labels = torch::tensor (std::vector<int64_t> (tmpl.parts.labels.begin (), tmpl.parts.labels.end ()), torch::kLong);
-  tt.mirror_part = torch::tensor (std::vector<int64_t> (tmpl.parts.mirror.begin (), tmpl.parts.mirror.end ()), torch::kLong);
-  tt.lateral_part = tt.mirror_part != torch::arange (tmpl.parts.count (), torch::kLong);
-  tt.field = &tmpl.field;
+  const InputTensors tmpl_t = toTensors (data.tmpl.inputs);
+  const TemplateTensors tt = templateTensors (data.tmpl);
 
   SGSoftModel model (c.model, c.seed);
   auto& net = model.impl ().network;
   if (!c.init_model.empty ())
-  {
-    // A continuation: the network keeps the standardisation it was trained with.
-    const auto init = SGSoftModel::load (c.init_model); // its errors name the file
-    try
-    {
-      model.copyParametersFrom (*init);
-    }
-    catch (const ModelError& e)
-    {
-      throw ModelError (c.init_model + " (init_model): " + e.what ());
-    }
-    std::cerr << "starting from " << c.init_model << "\n";
-  }
+    startFrom (c.init_model, model);
   else
-  {
-    // Input standardisation from the training shapes, accumulated shape by shape in double
-    // (concatenating every vertex of a 2500-shape set first would take 4 GB).
-    torch::NoGradGuard no_grad;
-    torch::Tensor sum, sum_sq;
-    double count = 0;
-    for (const auto& t : train_t)
-    {
-      const auto f = t.features.to (torch::kDouble);
-      sum = sum.defined () ? sum + f.sum (0) : f.sum (0);
-      sum_sq = sum_sq.defined () ? sum_sq + f.square ().sum (0) : f.square ().sum (0);
-      count += static_cast<double> (f.size (0));
-    }
-    const auto mean = sum / count;
-    const auto variance = ((sum_sq - count * mean.square ()) / std::max (1.0, count - 1.0)).clamp_min (0.0);
-    net->input_mean.copy_ (mean.to (torch::kFloat));
-    net->input_std.copy_ (variance.sqrt ().to (torch::kFloat).clamp_min (1e-6));
-  }
+    standardiseInputs (net, train_t);
   torch::optim::AdamW optimizer (net->parameters (), torch::optim::AdamWOptions (c.lr).weight_decay (c.weight_decay));
-
-  int step = 0;
   const fs::path checkpoint = fs::path (c.checkpoint_dir) / "checkpoint.pt";
-  if (!restart && fs::exists (checkpoint))
-  {
-    torch::serialize::InputArchive archive;
-    archive.load_from (checkpoint.string ());
-    torch::serialize::InputArchive net_archive, opt_archive;
-    archive.read ("network", net_archive);
-    archive.read ("optimizer", opt_archive);
-    net->load (net_archive);
-    optimizer.load (opt_archive);
-    c10::IValue s;
-    archive.read ("step", s);
-    step = static_cast<int> (s.toInt ());
-    std::cerr << "resuming from " << checkpoint << " at step " << step << "\n";
-  }
-
-  auto save_checkpoint = [&] () {
-    torch::serialize::OutputArchive archive, net_archive, opt_archive;
-    net->save (net_archive);
-    optimizer.save (opt_archive);
-    archive.write ("network", net_archive);
-    archive.write ("optimizer", opt_archive);
-    archive.write ("step", c10::IValue (static_cast<int64_t> (step)));
-    archive.save_to (checkpoint.string () + ".part");
-    fs::rename (checkpoint.string () + ".part", checkpoint);
-    model.save ((fs::path (c.checkpoint_dir) / "latest.sgsoft").string ());
-  };
+  int step = !restart && fs::exists (checkpoint) ? resumeFrom (checkpoint, net, optimizer) : 0;
 
   // The input columns handedness_dropout holds at their mean: every left-right channel but the
   // centre directions.
@@ -316,55 +457,24 @@ trainModel (const TrainConfig& c, bool restart)
   }();
 
   TrainResult result;
-  double window_loss = 0, window_soft = 0, window_part = 0, window_sym = 0;
-  int window = 0;
+  LossWindow window;
   bool first_window = true;
   const int first_step = step;
   const auto loop_start = Clock::now ();
   net->train ();
   const int last_step = c.stop_after > 0 ? std::min (c.steps, step + c.stop_after) : c.steps;
+  std::vector<int> anchored, h;
   while (step < last_step)
   {
     // Each step draws from its own seeded generator, so a resumed run repeats the same steps.
     std::mt19937_64 rng (c.seed * 1000003ull + static_cast<std::uint64_t> (step));
-    std::size_t s = 0;
-    if (mapped_begin < train.size () && mapped_begin > 0)
-      s = std::uniform_real_distribution<double> (0.0, 1.0) (rng) < c.mapped_set.fraction
-              ? mapped_begin + rng () % (train.size () - mapped_begin)
-              : rng () % mapped_begin;
-    else
-      s = rng () % train.size ();
-    std::vector<int> anchored;
-    for (std::size_t v = 0; v < train[s].anchor.size (); ++v)
-      if (train[s].anchor[v] >= 0)
-        anchored.push_back (static_cast<int> (v));
-    std::shuffle (anchored.begin (), anchored.end (), rng);
-    anchored.resize (std::min<std::size_t> (anchored.size (), static_cast<std::size_t> (c.sample_vertices)));
-    std::vector<int> h;
-    for (int v : anchored)
-      h.push_back (train[s].anchor[static_cast<std::size_t> (v)]);
-
+    const std::size_t s = drawShape (c, data, rng);
+    sampleAnchored (c, data.train[s], rng, anchored, h);
     for (auto& g : optimizer.param_groups ())
       static_cast<torch::optim::AdamWOptions&> (g.options ()).lr (learningRate (c, step));
     optimizer.zero_grad ();
     InputTensors shape_in = train_t[s];
-    // One draw picks which left-right cue this step drops, if any, so a step keeps at least one.
-    const double cue_draw = c.handedness_dropout > 0.0 || c.direction_dropout > 0.0
-                                ? std::uniform_real_distribution<double> (0.0, 1.0) (rng)
-                                : 1.0;
-    if (cue_draw < c.handedness_dropout)
-    {
-      shape_in.features = shape_in.features.clone ();
-      shape_in.features.index_copy_ (1, handedness_columns,
-                                     net->input_mean.index_select (0, handedness_columns)
-                                         .expand ({shape_in.features.size (0), handedness_columns.size (0)}));
-    }
-    else if (cue_draw < c.handedness_dropout + c.direction_dropout)
-    {
-      shape_in.centre_directions = torch::zeros_like (shape_in.centre_directions);
-      shape_in.direction_means = torch::zeros_like (shape_in.direction_means);
-      shape_in.seen_means = torch::zeros_like (shape_in.seen_means);
-    }
+    dropCues (c, net, handedness_columns, rng, shape_in);
     const auto out_s = net->forward (shape_in);
     const auto out_t = net->forward (tmpl_t);
     const auto l = losses (c, out_s, out_t, tt, anchored, h, blendWeight (c, step));
@@ -372,42 +482,24 @@ trainModel (const TrainConfig& c, bool restart)
     optimizer.step ();
     ++step;
 
-    window_loss += l.total.item<double> ();
-    window_soft += l.soft.item<double> ();
-    window_part += l.part.item<double> ();
-    window_sym += l.sym.item<double> ();
-    ++window;
+    window.add (l);
     if (step % c.log_every == 0 || step == last_step)
     {
-      const double per_step = std::chrono::duration<double> (Clock::now () - loop_start).count () / (step - first_step);
       if (first_window)
-      {
-        result.first_loss = window_loss / window;
-        first_window = false;
-      }
-      result.last_loss = window_loss / window;
-      std::cerr << "\rstep " << step << "/" << c.steps << std::fixed << std::setprecision (3) << "  loss "
-                << window_loss / window << "  soft " << window_soft / window << "  part " << window_part / window
-                << "  sym " << window_sym / window << "  lr " << std::scientific << std::setprecision (2)
-                << learningRate (c, step) << std::fixed << "  " << std::setprecision (2) << per_step << " s/step  ETA "
-                << formatDuration (per_step * (c.steps - step)) << std::defaultfloat << "   " << std::flush;
-      window_loss = window_soft = window_part = window_sym = 0;
-      window = 0;
+        result.first_loss = window.total / window.steps;
+      first_window = false;
+      result.last_loss = window.total / window.steps;
+      window.print (c, step, std::chrono::duration<double> (Clock::now () - loop_start).count () / (step - first_step));
+      window = LossWindow ();
     }
     if (step % c.checkpoint_every == 0 || step == last_step)
-      save_checkpoint ();
+      saveCheckpoint (checkpoint, step, net, optimizer, model);
     if (c.snapshot_every > 0 && step % c.snapshot_every == 0)
+      saveSnapshot (c, step, model);
+    if (!data.val.empty () && (step % c.validate_every == 0 || step == last_step))
     {
-      const fs::path dir = fs::path (c.checkpoint_dir) / "snapshots";
-      fs::create_directories (dir);
-      char name[32];
-      std::snprintf (name, sizeof name, "step_%06d.sgsoft", step);
-      model.save ((dir / name).string ());
-    }
-    if (!val.empty () && (step % c.validate_every == 0 || step == last_step))
-    {
-      result.validation_error = validate (net, val_t, val, tmpl_t, tmpl);
-      std::cerr << "\n  validation (" << val.size () << " held-back training shapes onto " << tmpl.name
+      result.validation_error = validate (net, val_t, data.val, tmpl_t, data.tmpl);
+      std::cerr << "\n  validation (" << data.val.size () << " held-back training shapes onto " << data.tmpl.name
                 << "): mean geodesic error x100 = " << std::fixed << std::setprecision (2)
                 << 100.0 * result.validation_error << std::defaultfloat << "\n";
     }
@@ -415,17 +507,7 @@ trainModel (const TrainConfig& c, bool restart)
   std::cerr << "\n";
   result.steps = step;
   result.seconds = std::chrono::duration<double> (Clock::now () - start).count ();
-  nlohmann::json meta{{"template", tmpl.name},
-                      {"dataset", c.data.dataset},
-                      {"training_shapes", c.data.shapes.size ()},
-                      {"validation_shapes", c.validation_shapes},
-                      {"steps", step},
-                      {"seed", c.seed},
-                      {"validation_error_x100", result.validation_error >= 0 ? 100.0 * result.validation_error : -1.0},
-                      {"seconds_this_run", result.seconds}};
-  if (!c.init_model.empty ())
-    meta["init_model"] = c.init_model; // steps counts this run only: the model continues that one
-  model.metadata = meta.dump ();
+  model.metadata = runMetadata (c, data.tmpl, step, result);
   model.save (c.output);
   result.model_path = c.output;
   return result;
