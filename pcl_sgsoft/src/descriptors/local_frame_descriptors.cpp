@@ -100,6 +100,65 @@ localFrameDescriptorSize (const LocalFrameOptions& options)
   return kLocalFrameValuesPerRadius * static_cast<int> (options.radii.size ());
 }
 
+namespace {
+
+/** The right-handed frame (x, y, n) of a neighbourhood: x its dominant tangent direction, signed
+ * so that the third moment along it is positive. \a d are the neighbours' offsets (scaled by the
+ * radius), \a w their surface shares. */
+Eigen::Matrix3d
+localFrame (const std::vector<Eigen::Vector3d>& d, const std::vector<double>& w, const Eigen::Vector3d& nz)
+{
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero ();
+  for (std::size_t j = 0; j < d.size (); ++j)
+  {
+    const Eigen::Vector3d t = d[j] - d[j].dot (nz) * nz;
+    cov += w[j] * t * t.transpose ();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es (cov);
+  Eigen::Vector3d x = es.eigenvectors ().col (2);
+  x = (x - x.dot (nz) * nz).normalized ();
+  double third = 0;
+  for (std::size_t j = 0; j < d.size (); ++j)
+    third += w[j] * std::pow (d[j].dot (x), 3);
+  if (third < 0)
+    x = -x;
+  Eigen::Matrix3d frame;
+  frame << x, nz.cross (x), nz; // right-handed: (x, y, n)
+  return frame;
+}
+
+/** The kLocalFrameValuesPerRadius moments of the offsets in their local frame, into \a f. */
+void
+frameMoments (const std::vector<Eigen::Vector3d>& d, const std::vector<double>& w, double total,
+              const Eigen::Vector3d& nz, float* f)
+{
+  const Eigen::Matrix3d frame = localFrame (d, w, nz);
+  const Eigen::Vector3d x = frame.col (0), y = frame.col (1);
+  double m[kLocalFrameValuesPerRadius] = {0};
+  for (std::size_t j = 0; j < d.size (); ++j)
+  {
+    const Eigen::Vector3d& v = d[j];
+    const double a = v.dot (x), b = v.dot (y), c = v.dot (nz);
+    const double wj = w[j] / total;
+    m[0] += wj * c;         // height: curvature sign and size
+    m[1] += wj * a * a;     // spread along x
+    m[2] += wj * b * b;     // spread along y
+    m[3] += wj * c * c;
+    m[4] += wj * a * c;     // bending along x
+    m[5] += wj * a * a * a; // asymmetry along x (>= 0 by the sign rule)
+    m[6] += wj * b * c;     // odd in y: changes sign under reflection (kLocalFrameOddMoments)
+    m[7] += wj * a * b;     // odd in y
+    m[8] += wj * a * b * c; // odd in y
+    m[9] += wj * b * b * c;
+    m[10] += wj * a * a * c;
+    m[11] += wj * b * b * b; // odd in y
+  }
+  for (int k = 0; k < kLocalFrameValuesPerRadius; ++k)
+    f[k] = static_cast<float> (m[k]);
+}
+
+} // namespace
+
 DescriptorMatrix
 localFrameDescriptors (const Surface& surface, const LocalFrameOptions& options)
 {
@@ -147,44 +206,7 @@ localFrameDescriptors (const Surface& surface, const LocalFrameOptions& options)
         }
       if (d.size () < 3 || !(total > 0))
         continue;
-      float* f = out.row (i).data () + kLocalFrameValuesPerRadius * r;
-      // Dominant tangent direction.
-      Eigen::Matrix3d cov = Eigen::Matrix3d::Zero ();
-      for (std::size_t j = 0; j < d.size (); ++j)
-      {
-        const Eigen::Vector3d t = d[j] - d[j].dot (nz) * nz;
-        cov += w[j] * t * t.transpose ();
-      }
-      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es (cov);
-      Eigen::Vector3d x = es.eigenvectors ().col (2);
-      x = (x - x.dot (nz) * nz).normalized ();
-      double third = 0;
-      for (std::size_t j = 0; j < d.size (); ++j)
-        third += w[j] * std::pow (d[j].dot (x), 3);
-      if (third < 0)
-        x = -x;
-      const Eigen::Vector3d y = nz.cross (x); // right-handed: (x, y, n)
-      double m[kLocalFrameValuesPerRadius] = {0};
-      for (std::size_t j = 0; j < d.size (); ++j)
-      {
-        const Eigen::Vector3d& v = d[j];
-        const double a = v.dot (x), b = v.dot (y), c = v.dot (nz);
-        const double wj = w[j] / total;
-        m[0] += wj * c;    // height: curvature sign and size
-        m[1] += wj * a * a;     // spread along x
-        m[2] += wj * b * b;     // spread along y
-        m[3] += wj * c * c;
-        m[4] += wj * a * c;     // bending along x
-        m[5] += wj * a * a * a; // asymmetry along x (>= 0 by the sign rule)
-        m[6] += wj * b * c;     // odd in y: changes sign under reflection (kLocalFrameOddMoments)
-        m[7] += wj * a * b;     // odd in y
-        m[8] += wj * a * b * c; // odd in y
-        m[9] += wj * b * b * c;
-        m[10] += wj * a * a * c;
-        m[11] += wj * b * b * b; // odd in y
-      }
-      for (int k = 0; k < kLocalFrameValuesPerRadius; ++k)
-        f[k] = static_cast<float> (m[k]);
+      frameMoments (d, w, total, nz, out.row (i).data () + kLocalFrameValuesPerRadius * r);
     }
   }
   return out;

@@ -38,8 +38,16 @@ readJson (const std::string& path)
 
 MakeHumanAssets::MakeHumanAssets (const std::string& folder) : folder_ (folder)
 {
+  loadBaseMesh ();
+  loadSkeleton ();
+  loadSkinWeights ();
+}
+
+void
+MakeHumanAssets::loadBaseMesh ()
+{
   // base.obj: every vertex (targets and joints refer to helper vertices too), body faces only.
-  const std::string obj_path = folder + "/3dobjs/base.obj";
+  const std::string obj_path = folder_ + "/3dobjs/base.obj";
   auto obj = openOrThrow (obj_path);
   std::vector<Eigen::Vector3d> v;
   std::vector<Eigen::Vector3i> tri;
@@ -80,9 +88,13 @@ MakeHumanAssets::MakeHumanAssets (const std::string& folder) : folder_ (folder)
       throw std::runtime_error (obj_path + ": a body face uses a vertex outside the body");
     faces_.row (static_cast<Eigen::Index> (f)) = tri[f].transpose ();
   }
+}
 
-  // Skeleton: bones sorted so that parents come first.
-  const std::string skel_path = folder + "/rigs/default.mhskel";
+void
+MakeHumanAssets::loadSkeleton ()
+{
+  // Bones sorted so that parents come first.
+  const std::string skel_path = folder_ + "/rigs/default.mhskel";
   const auto skel = readJson (skel_path);
   for (const auto& [name, ids] : skel.at ("joints").items ())
     joints_[name] = ids.get<std::vector<int>> ();
@@ -105,9 +117,13 @@ MakeHumanAssets::MakeHumanAssets (const std::string& folder) : folder_ (folder)
   for (const auto& b : bones_)
     if (!joints_.count (b.head_joint) || !joints_.count (b.tail_joint))
       throw std::runtime_error (skel_path + ": bone " + b.name + " names a joint that is not listed");
+}
 
-  // Skin weights, normalised per body vertex (helper vertices are dropped).
-  const std::string weights_path = folder + "/rigs/default_weights.mhw";
+void
+MakeHumanAssets::loadSkinWeights ()
+{
+  // Normalised per body vertex (helper vertices are dropped).
+  const std::string weights_path = folder_ + "/rigs/default_weights.mhw";
   const auto weights = readJson (weights_path);
   weights_.assign (kBodyVertices, {});
   for (const auto& [bone, list] : weights.at ("weights").items ())

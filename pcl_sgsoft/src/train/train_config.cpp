@@ -35,152 +35,176 @@ expandShapeNames (const std::vector<std::string>& names)
   return out;
 }
 
-TrainConfig
-loadTrainConfig (const std::string& path)
+namespace {
+
+nlohmann::json
+readJson (const std::string& path)
 {
   std::ifstream in (path);
   if (!in)
     throw std::runtime_error (path + ": cannot open training configuration");
-  nlohmann::json j;
   try
   {
-    j = nlohmann::json::parse (in);
+    return nlohmann::json::parse (in);
   }
   catch (const std::exception& e)
   {
     throw std::runtime_error (path + ": not valid JSON (" + e.what () + ")");
   }
-  TrainConfig c;
+}
+
+/** Reads optional keys into fields and remembers the last key read, for error messages. */
+struct Reader
+{
   std::string field_name;
-  auto get = [&] (const nlohmann::json& o, const char* key, auto& value) {
+
+  template <typename T> void
+  get (const nlohmann::json& o, const char* key, T& value)
+  {
     field_name = key;
     if (o.contains (key))
-      value = o.at (key).get<std::decay_t<decltype (value)>> ();
-  };
-  try
-  {
-    get (j, "seed", c.seed);
-    get (j, "threads", c.threads);
-    get (j, "output", c.output);
-    get (j, "checkpoint_dir", c.checkpoint_dir);
-    get (j, "cache_dir", c.data.cache_dir);
-    get (j, "steps", c.steps);
-    get (j, "lr", c.lr);
-    get (j, "weight_decay", c.weight_decay);
-    get (j, "final_lr_fraction", c.final_lr_fraction);
-    get (j, "warmup_steps", c.warmup_steps);
-    get (j, "part_only_steps", c.part_only_steps);
-    get (j, "blend_steps", c.blend_steps);
-    get (j, "sample_vertices", c.sample_vertices);
-    get (j, "temperature", c.temperature);
-    get (j, "label_smoothing", c.label_smoothing);
-    get (j, "symmetry_loss", c.symmetry_loss);
-    get (j, "validate_every", c.validate_every);
-    get (j, "checkpoint_every", c.checkpoint_every);
-    get (j, "snapshot_every", c.snapshot_every);
-    get (j, "handedness_dropout", c.handedness_dropout);
-    get (j, "direction_dropout", c.direction_dropout);
-    get (j, "init_model", c.init_model);
-    std::string schedule = "cosine";
-    get (j, "lr_schedule", schedule);
-    if (schedule != "cosine" && schedule != "constant")
-      throw std::runtime_error ("lr_schedule must be cosine or constant");
-    c.constant_lr = schedule == "constant";
-    get (j, "log_every", c.log_every);
-    if (j.contains ("weights"))
-    {
-      get (j["weights"], "soft", c.weight_soft);
-      get (j["weights"], "part", c.weight_part);
-      get (j["weights"], "sym", c.weight_sym);
-    }
-    std::string loss = "soft";
-    get (j, "loss", loss);
-    if (loss == "soft")
-      c.loss = CorrespondenceLoss::Soft;
-    else if (loss == "hard")
-      c.loss = CorrespondenceLoss::Hard;
-    else if (loss == "mse")
-      c.loss = CorrespondenceLoss::Mse;
-    else
-      throw std::runtime_error ("loss must be soft, hard or mse");
-    if (j.contains ("data"))
-    {
-      const auto& d = j["data"];
-      std::string source = "registered";
-      get (d, "source", source);
-      if (source != "registered" && source != "makehuman")
-        throw std::runtime_error ("data.source must be \"registered\" or \"makehuman\"");
-      c.synthetic = source == "makehuman";
-      // The same keys describe the zero-shot set (in data) and a mapped set (in data.makehuman_onto_template).
-      auto syntheticSet = [&] (const nlohmann::json& o, SyntheticSetOptions& set) {
-        get (o, "makehuman", set.makehuman_dir);
-        get (o, "set_dir", set.directory);
-        get (o, "bodies", set.bodies);
-        get (o, "variants", set.variants);
-        get (o, "validation_bodies", set.validation_bodies);
-        get (o, "template_vertices", set.template_vertices);
-        get (o, "set_seed", set.seed);
-      };
-      syntheticSet (d, c.synthetic_set);
-      get (d, "dataset", c.data.dataset);
-      get (d, "template", c.data.template_shape);
-      get (d, "parts", c.data.parts);
-      get (d, "midline_radius", c.data.midline_radius);
-      get (d, "remeshed_variants", c.data.remeshed_variants);
-      // [min, max] ranges, with an upper limit where one applies.
-      auto range = [&] (const char* key, double& low, double& high, double upper) {
-        if (!d.contains (key))
-          return;
-        std::vector<double> r;
-        get (d, key, r);
-        if (r.size () != 2 || !(r[0] > 0) || r[1] < r[0] || r[1] > upper)
-          throw std::runtime_error (std::string (key) + " must be [min, max] with 0 < min <= max <= " + std::to_string (upper));
-        low = r[0];
-        high = r[1];
-      };
-      range ("remesh_edge", c.data.remesh_edge_min, c.data.remesh_edge_max, 1.0);
-      range ("decimate_keep", c.data.decimate_keep_min, c.data.decimate_keep_max, 1.0);
-      if (d.contains ("makehuman_onto_template"))
-      {
-        const auto& m = d["makehuman_onto_template"];
-        auto& ms = c.mapped_set;
-        syntheticSet (m, ms.set);
-        get (m, "cache_dir", ms.cache_dir);
-        get (m, "template_map", ms.template_map);
-        get (m, "fraction", ms.fraction);
-        get (m, "inverse_map", ms.inverse_map);
-        get (m, "cycle_radius", ms.cycle_radius);
-        field_name = "makehuman_onto_template";
-        if (ms.set.makehuman_dir.empty () || ms.set.directory.empty () || ms.template_map.empty () || ms.cache_dir.empty () ||
-            ms.set.bodies < 1 || ms.set.variants < 1 || !(ms.fraction > 0 && ms.fraction < 1))
-          throw std::runtime_error ("needs makehuman, set_dir, cache_dir, template_map, bodies >= 1, variants >= 1 and 0 < fraction < 1");
-      }
-      std::vector<std::string> train, validation;
-      get (d, "train", train);
-      get (d, "validation", validation);
-      c.data.shapes = expandShapeNames (train);
-      c.validation_shapes = expandShapeNames (validation);
-    }
-    if (j.contains ("field"))
-    {
-      const auto& f = j["field"];
-      get (f, "k_base", c.data.field.k_base);
-      get (f, "k_min", c.data.field.k_min);
-      get (f, "k_max", c.data.field.k_max);
-      get (f, "alpha", c.data.field.alpha);
-      get (f, "sigma", c.data.field.sigma);
-      get (f, "adaptive_k", c.data.field.adaptive_k);
-      get (f, "saliency", c.data.field.saliency);
-      get (f, "same_part_mask", c.data.field.same_part_mask);
-    }
-    if (j.contains ("model"))
-      c.model = modelConfigFromJson (j["model"].dump ());
+      value = o.at (key).get<T> ();
   }
-  catch (const std::exception& e)
+
+  /** [min, max] with 0 < min <= max <= upper, when the key is there. */
+  void
+  range (const nlohmann::json& o, const char* key, double& low, double& high, double upper)
   {
-    throw std::runtime_error (path + ": field '" + field_name + "': " + e.what ());
+    if (!o.contains (key))
+      return;
+    std::vector<double> r;
+    get (o, key, r);
+    if (r.size () != 2 || !(r[0] > 0) || r[1] < r[0] || r[1] > upper)
+      throw std::runtime_error (std::string (key) + " must be [min, max] with 0 < min <= max <= " + std::to_string (upper));
+    low = r[0];
+    high = r[1];
   }
-  c.model.parts = c.data.parts;
+};
+
+void
+readRunSettings (Reader& r, const nlohmann::json& j, TrainConfig& c)
+{
+  r.get (j, "seed", c.seed);
+  r.get (j, "threads", c.threads);
+  r.get (j, "output", c.output);
+  r.get (j, "checkpoint_dir", c.checkpoint_dir);
+  r.get (j, "cache_dir", c.data.cache_dir);
+  r.get (j, "steps", c.steps);
+  r.get (j, "validate_every", c.validate_every);
+  r.get (j, "checkpoint_every", c.checkpoint_every);
+  r.get (j, "snapshot_every", c.snapshot_every);
+  r.get (j, "init_model", c.init_model);
+  r.get (j, "log_every", c.log_every);
+}
+
+void
+readOptimisation (Reader& r, const nlohmann::json& j, TrainConfig& c)
+{
+  r.get (j, "lr", c.lr);
+  r.get (j, "weight_decay", c.weight_decay);
+  r.get (j, "final_lr_fraction", c.final_lr_fraction);
+  r.get (j, "warmup_steps", c.warmup_steps);
+  r.get (j, "part_only_steps", c.part_only_steps);
+  r.get (j, "blend_steps", c.blend_steps);
+  r.get (j, "sample_vertices", c.sample_vertices);
+  r.get (j, "temperature", c.temperature);
+  r.get (j, "label_smoothing", c.label_smoothing);
+  r.get (j, "symmetry_loss", c.symmetry_loss);
+  r.get (j, "handedness_dropout", c.handedness_dropout);
+  r.get (j, "direction_dropout", c.direction_dropout);
+  std::string schedule = "cosine";
+  r.get (j, "lr_schedule", schedule);
+  if (schedule != "cosine" && schedule != "constant")
+    throw std::runtime_error ("lr_schedule must be cosine or constant");
+  c.constant_lr = schedule == "constant";
+  if (j.contains ("weights"))
+  {
+    r.get (j["weights"], "soft", c.weight_soft);
+    r.get (j["weights"], "part", c.weight_part);
+    r.get (j["weights"], "sym", c.weight_sym);
+  }
+  std::string loss = "soft";
+  r.get (j, "loss", loss);
+  if (loss == "soft")
+    c.loss = CorrespondenceLoss::Soft;
+  else if (loss == "hard")
+    c.loss = CorrespondenceLoss::Hard;
+  else if (loss == "mse")
+    c.loss = CorrespondenceLoss::Mse;
+  else
+    throw std::runtime_error ("loss must be soft, hard or mse");
+}
+
+/** The same keys describe the zero-shot set (in data) and a mapped set (in data.makehuman_onto_template). */
+void
+readSyntheticSet (Reader& r, const nlohmann::json& o, SyntheticSetOptions& set)
+{
+  r.get (o, "makehuman", set.makehuman_dir);
+  r.get (o, "set_dir", set.directory);
+  r.get (o, "bodies", set.bodies);
+  r.get (o, "variants", set.variants);
+  r.get (o, "validation_bodies", set.validation_bodies);
+  r.get (o, "template_vertices", set.template_vertices);
+  r.get (o, "set_seed", set.seed);
+}
+
+void
+readMappedSet (Reader& r, const nlohmann::json& m, MappedSetOptions& ms)
+{
+  readSyntheticSet (r, m, ms.set);
+  r.get (m, "cache_dir", ms.cache_dir);
+  r.get (m, "template_map", ms.template_map);
+  r.get (m, "fraction", ms.fraction);
+  r.get (m, "inverse_map", ms.inverse_map);
+  r.get (m, "cycle_radius", ms.cycle_radius);
+  r.field_name = "makehuman_onto_template";
+  if (ms.set.makehuman_dir.empty () || ms.set.directory.empty () || ms.template_map.empty () || ms.cache_dir.empty () ||
+      ms.set.bodies < 1 || ms.set.variants < 1 || !(ms.fraction > 0 && ms.fraction < 1))
+    throw std::runtime_error ("needs makehuman, set_dir, cache_dir, template_map, bodies >= 1, variants >= 1 and 0 < fraction < 1");
+}
+
+void
+readData (Reader& r, const nlohmann::json& d, TrainConfig& c)
+{
+  std::string source = "registered";
+  r.get (d, "source", source);
+  if (source != "registered" && source != "makehuman")
+    throw std::runtime_error ("data.source must be \"registered\" or \"makehuman\"");
+  c.synthetic = source == "makehuman";
+  readSyntheticSet (r, d, c.synthetic_set);
+  r.get (d, "dataset", c.data.dataset);
+  r.get (d, "template", c.data.template_shape);
+  r.get (d, "parts", c.data.parts);
+  r.get (d, "midline_radius", c.data.midline_radius);
+  r.get (d, "remeshed_variants", c.data.remeshed_variants);
+  r.range (d, "remesh_edge", c.data.remesh_edge_min, c.data.remesh_edge_max, 1.0);
+  r.range (d, "decimate_keep", c.data.decimate_keep_min, c.data.decimate_keep_max, 1.0);
+  if (d.contains ("makehuman_onto_template"))
+    readMappedSet (r, d["makehuman_onto_template"], c.mapped_set);
+  std::vector<std::string> train, validation;
+  r.get (d, "train", train);
+  r.get (d, "validation", validation);
+  c.data.shapes = expandShapeNames (train);
+  c.validation_shapes = expandShapeNames (validation);
+}
+
+void
+readField (Reader& r, const nlohmann::json& f, CorrespondenceFieldOptions& field)
+{
+  r.get (f, "k_base", field.k_base);
+  r.get (f, "k_min", field.k_min);
+  r.get (f, "k_max", field.k_max);
+  r.get (f, "alpha", field.alpha);
+  r.get (f, "sigma", field.sigma);
+  r.get (f, "adaptive_k", field.adaptive_k);
+  r.get (f, "saliency", field.saliency);
+  r.get (f, "same_part_mask", field.same_part_mask);
+}
+
+/** What the keys cannot say one at a time: required keys, probabilities, conflicts. */
+void
+checkConfig (const std::string& path, const TrainConfig& c)
+{
   if (c.synthetic && !c.mapped_set.template_map.empty ())
     throw std::runtime_error (path + ": data.makehuman_onto_template is for registered-set runs (data.source \"registered\")");
   if (c.synthetic)
@@ -211,6 +235,33 @@ loadTrainConfig (const std::string& path)
     for (const auto& t : c.data.shapes)
       if (v == t)
         throw std::runtime_error (path + ": " + v + " is both a training and a validation shape");
+}
+
+} // namespace
+
+TrainConfig
+loadTrainConfig (const std::string& path)
+{
+  const nlohmann::json j = readJson (path);
+  TrainConfig c;
+  Reader r;
+  try
+  {
+    readRunSettings (r, j, c);
+    readOptimisation (r, j, c);
+    if (j.contains ("data"))
+      readData (r, j["data"], c);
+    if (j.contains ("field"))
+      readField (r, j["field"], c.data.field);
+    if (j.contains ("model"))
+      c.model = modelConfigFromJson (j["model"].dump ());
+  }
+  catch (const std::exception& e)
+  {
+    throw std::runtime_error (path + ": field '" + r.field_name + "': " + e.what ());
+  }
+  c.model.parts = c.data.parts;
+  checkConfig (path, c);
   return c;
 }
 

@@ -396,6 +396,41 @@ struct LossWindow
   }
 };
 
+/** One optimisation step on a shape drawn for \a step (each step draws from its own seeded
+ * generator, so a resumed run repeats the same steps). */
+LossTerms
+trainingStep (const TrainConfig& c, const RunData& data, const std::vector<InputTensors>& train_t,
+              const InputTensors& tmpl_t, const TemplateTensors& tt, const torch::Tensor& handedness_columns, int step,
+              SGSoftNetwork& net, torch::optim::AdamW& optimizer)
+{
+  std::mt19937_64 rng (c.seed * 1000003ull + static_cast<std::uint64_t> (step));
+  const std::size_t s = drawShape (c, data, rng);
+  std::vector<int> anchored, h;
+  sampleAnchored (c, data.train[s], rng, anchored, h);
+  for (auto& g : optimizer.param_groups ())
+    static_cast<torch::optim::AdamWOptions&> (g.options ()).lr (learningRate (c, step));
+  optimizer.zero_grad ();
+  InputTensors shape_in = train_t[s];
+  dropCues (c, net, handedness_columns, rng, shape_in);
+  const auto out_s = net->forward (shape_in);
+  const auto out_t = net->forward (tmpl_t);
+  const auto l = losses (c, out_s, out_t, tt, anchored, h, blendWeight (c, step));
+  l.total.backward ();
+  optimizer.step ();
+  return l;
+}
+
+double
+validateAndReport (SGSoftNetwork& net, const std::vector<InputTensors>& val_t, const RunData& data,
+                   const InputTensors& tmpl_t)
+{
+  const double error = validate (net, val_t, data.val, tmpl_t, data.tmpl);
+  std::cerr << "\n  validation (" << data.val.size () << " held-back training shapes onto " << data.tmpl.name
+            << "): mean geodesic error x100 = " << std::fixed << std::setprecision (2) << 100.0 * error
+            << std::defaultfloat << "\n";
+  return error;
+}
+
 std::string
 runMetadata (const TrainConfig& c, const TrainingTemplate& tmpl, int step, const TrainResult& result)
 {
@@ -463,23 +498,9 @@ trainModel (const TrainConfig& c, bool restart)
   const auto loop_start = Clock::now ();
   net->train ();
   const int last_step = c.stop_after > 0 ? std::min (c.steps, step + c.stop_after) : c.steps;
-  std::vector<int> anchored, h;
   while (step < last_step)
   {
-    // Each step draws from its own seeded generator, so a resumed run repeats the same steps.
-    std::mt19937_64 rng (c.seed * 1000003ull + static_cast<std::uint64_t> (step));
-    const std::size_t s = drawShape (c, data, rng);
-    sampleAnchored (c, data.train[s], rng, anchored, h);
-    for (auto& g : optimizer.param_groups ())
-      static_cast<torch::optim::AdamWOptions&> (g.options ()).lr (learningRate (c, step));
-    optimizer.zero_grad ();
-    InputTensors shape_in = train_t[s];
-    dropCues (c, net, handedness_columns, rng, shape_in);
-    const auto out_s = net->forward (shape_in);
-    const auto out_t = net->forward (tmpl_t);
-    const auto l = losses (c, out_s, out_t, tt, anchored, h, blendWeight (c, step));
-    l.total.backward ();
-    optimizer.step ();
+    const LossTerms l = trainingStep (c, data, train_t, tmpl_t, tt, handedness_columns, step, net, optimizer);
     ++step;
 
     window.add (l);
@@ -497,12 +518,7 @@ trainModel (const TrainConfig& c, bool restart)
     if (c.snapshot_every > 0 && step % c.snapshot_every == 0)
       saveSnapshot (c, step, model);
     if (!data.val.empty () && (step % c.validate_every == 0 || step == last_step))
-    {
-      result.validation_error = validate (net, val_t, data.val, tmpl_t, data.tmpl);
-      std::cerr << "\n  validation (" << data.val.size () << " held-back training shapes onto " << data.tmpl.name
-                << "): mean geodesic error x100 = " << std::fixed << std::setprecision (2)
-                << 100.0 * result.validation_error << std::defaultfloat << "\n";
-    }
+      result.validation_error = validateAndReport (net, val_t, data, tmpl_t);
   }
   std::cerr << "\n";
   result.steps = step;

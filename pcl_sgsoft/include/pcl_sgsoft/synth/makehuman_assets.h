@@ -61,6 +61,12 @@ public:
   const std::string& folder () const { return folder_; }
 
 private:
+  void
+  loadBaseMesh (); ///< 3dobjs/base.obj
+  void
+  loadSkeleton (); ///< rigs/default.mhskel
+  void
+  loadSkinWeights (); ///< rigs/default_weights.mhw
   std::string folder_;
   Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> base_;
   Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor> faces_;
