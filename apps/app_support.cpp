@@ -74,12 +74,17 @@ matchFiles (const std::string& source_path, const std::string& target_path, cons
   t = std::chrono::steady_clock::now ();
   const Described source = describeShape (m.source, model), target = describeShape (m.target, model);
   m.seconds_describe = since (t);
+  // One direction's map, its times added to the split.
+  auto mapOf = [&] (const Described& from, const Described& to) {
+    DenseMap map = denseMap (from.shape, to.shape, options, mirroredDescriptors (from, model));
+    m.seconds_match += map.seconds_search;
+    m.seconds_refine += map.seconds_refine;
+    m.seconds_decision += map.seconds_decision;
+    return map;
+  };
   if (directions != Directions::Backward)
   {
-    const DenseMap forward = denseMap (source.shape, target.shape, options, mirroredDescriptors (source, model));
-    m.seconds_match += forward.seconds_search;
-    m.seconds_refine += forward.seconds_refine;
-    m.seconds_decision += forward.seconds_decision;
+    const DenseMap forward = mapOf (source, target);
     m.source_to_target = forward.source_to_target;
     m.choice = forward.choice;
     m.tried_alternative = forward.tried_alternative;
@@ -90,13 +95,7 @@ matchFiles (const std::string& source_path, const std::string& target_path, cons
                             .dot (target.shape.descriptors.row (m.source_to_target[i]));
   }
   if (directions != Directions::Forward)
-  {
-    const DenseMap backward = denseMap (target.shape, source.shape, options, mirroredDescriptors (target, model));
-    m.seconds_match += backward.seconds_search;
-    m.seconds_refine += backward.seconds_refine;
-    m.seconds_decision += backward.seconds_decision;
-    m.target_to_source = backward.source_to_target;
-  }
+    m.target_to_source = mapOf (target, source).source_to_target;
   return m;
 }
 

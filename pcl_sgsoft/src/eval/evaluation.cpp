@@ -1,3 +1,4 @@
+#include "../stopwatch.h"
 #include <pcl_sgsoft/eval/distance_cache.h>
 #include <pcl_sgsoft/eval/evaluation.h>
 #include <pcl_sgsoft/eval/geodesic_error.h>
@@ -23,13 +24,6 @@ namespace pcl {
 namespace sgsoft {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double
-secondsSince (Clock::time_point start)
-{
-  return std::chrono::duration<double> (Clock::now () - start).count ();
-}
 
 /** What the harness keeps per shape: the surface, its descriptors and their cost. */
 struct ShapeData

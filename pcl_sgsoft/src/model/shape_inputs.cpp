@@ -1,3 +1,4 @@
+#include "../stopwatch.h"
 #include <pcl_sgsoft/geodesics/farthest_point_sampling.h>
 #include <pcl_sgsoft/model/shape_inputs.h>
 #include <pcl_sgsoft/mesh/surface_properties.h>
@@ -16,11 +17,6 @@ namespace pcl {
 namespace sgsoft {
 namespace {
 
-double
-secondsSince (std::chrono::steady_clock::time_point t)
-{
-  return std::chrono::duration<double> (std::chrono::steady_clock::now () - t).count ();
-}
 
 constexpr char kInputsMagic[8] = {'S', 'G', 'I', 'N', 'P', 'U', 'T', '1'};
 

@@ -1,3 +1,4 @@
+#include "../stopwatch.h"
 #include "../blas_threads.h"
 
 #include <pcl_sgsoft/registration/dense_map.h>
@@ -10,13 +11,6 @@ namespace pcl {
 namespace sgsoft {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double
-secondsSince (Clock::time_point t)
-{
-  return std::chrono::duration<double> (Clock::now () - t).count ();
-}
 
 std::vector<int>
 refined (const DescribedShape& source, const DescribedShape& target, const std::vector<int>& map,
