@@ -64,12 +64,18 @@ mirroredDescriptors (const Described& d, const SGSoftModel& model)
 
 MatchedShapes
 matchFiles (const std::string& source_path, const std::string& target_path, const SGSoftModel& model,
-            const DenseMapOptions& options, Directions directions)
+            const DenseMapOptions& options, Directions directions, const ValidationOptions& load_options)
 {
   MatchedShapes m;
   auto t = std::chrono::steady_clock::now ();
-  m.source = loadSurface (source_path);
-  m.target = loadSurface (target_path);
+  ValidationReport source_report, target_report;
+  m.source = loadSurface (source_path, load_options, &source_report);
+  m.target = loadSurface (target_path, load_options, &target_report);
+  m.source_file_vertices = source_report.input_vertices;
+  for (const auto& note : source_report.notes)
+    m.notes.push_back (source_path + ": " + note);
+  for (const auto& note : target_report.notes)
+    m.notes.push_back (target_path + ": " + note);
   m.seconds_load = since (t);
   t = std::chrono::steady_clock::now ();
   const Described source = describeShape (m.source, model), target = describeShape (m.target, model);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <pcl_sgsoft/mesh/surface.h>
+#include <pcl_sgsoft/mesh/surface_validation.h>
 #include <pcl_sgsoft/model/sgsoft_model.h>
 #include <pcl_sgsoft/registration/dense_map.h>
 
@@ -25,6 +26,8 @@ struct MatchedShapes
   bool tried_alternative = false;
   double orientation = 0;                                  // mapOrientation() score of source_to_target
   double seconds_load = 0, seconds_describe = 0, seconds_match = 0, seconds_refine = 0, seconds_decision = 0;
+  std::vector<std::string> notes; // what loading repaired or decided, "FILE: note" each
+  int source_file_vertices = 0;   // the source file's vertex count (removal rules may drop some)
 };
 
 /** Which maps an app needs (each refined direction costs its own ZoomOut). */
@@ -40,7 +43,8 @@ enum class Directions
  * for; a map not asked for is left empty. */
 MatchedShapes
 matchFiles (const std::string& source_path, const std::string& target_path, const pcl::sgsoft::SGSoftModel& model,
-            const pcl::sgsoft::DenseMapOptions& options, Directions directions);
+            const pcl::sgsoft::DenseMapOptions& options, Directions directions,
+            const pcl::sgsoft::ValidationOptions& load_options = pcl::sgsoft::ValidationOptions ());
 
 /** Mean geodesic error (x1, in units of sqrt(target area)) and the per-line errors of a map
  * under ground-truth files (.vts, 1-based, line k of one corresponds to line k of the other). */

@@ -45,6 +45,19 @@ addMapOptions (CLI::App& app, MapFlags& flags)
                 "Test-time left-right decision: also map the mirror image and a region-by-region "
                 "combination, keep the one that keeps orientation best (one more network pass)")
       ->group (group);
+  app.add_flag ("--largest-component", flags.largest_component,
+                "Keep only the largest connected component of each shape (by default several are matched as "
+                "a whole: the largest is described, the other vertices take their nearest vertex's descriptor)")
+      ->group ("Loading");
+}
+
+pcl::sgsoft::ValidationOptions
+loadOptions (const MapFlags& flags)
+{
+  pcl::sgsoft::ValidationOptions o;
+  o.allow_components = true;
+  o.keep_largest_component = flags.largest_component;
+  return o;
 }
 
 pcl::sgsoft::DenseMapOptions

@@ -2,6 +2,7 @@
 // with the project's exit codes and one-line errors.
 #pragma once
 
+#include <pcl_sgsoft/mesh/surface_validation.h>
 #include <pcl_sgsoft/registration/dense_map.h>
 
 #include <CLI/CLI.hpp>
@@ -18,12 +19,13 @@ namespace sgsoft_apps {
 int
 runApp (CLI::App& app, int argc, char** argv, const std::function<void ()>& body);
 
-/** What the matching apps share: --raw, --zoomout F L S, --left-right. */
+/** What the matching apps share: --raw, --zoomout F L S, --left-right, --largest-component. */
 struct MapFlags
 {
   bool raw = false;
   bool left_right = false;
   std::vector<int> zoomout; ///< first, last, step; empty = the defaults
+  bool largest_component = false;
 };
 
 /** Adds the MapFlags options to \a app, in an option group of their own. */
@@ -33,5 +35,11 @@ addMapOptions (CLI::App& app, MapFlags& flags);
 /** The dense-map options \a flags ask for. */
 pcl::sgsoft::DenseMapOptions
 mapOptions (const MapFlags& flags);
+
+/** How the matching apps load shapes: several connected components are matched as a whole
+ * (the largest described, the rest through their nearest vertices, with a note), or with
+ * --largest-component only the largest is kept. */
+pcl::sgsoft::ValidationOptions
+loadOptions (const MapFlags& flags);
 
 } // namespace sgsoft_apps

@@ -45,7 +45,9 @@ main (int argc, char** argv)
   return sgsoft_apps::runApp (app, argc, argv, [&] {
     const auto model = sgsoft_apps::loadModelOrDefault (model_path);
     const auto m = sgsoft_apps::matchFiles (source_path, target_path, *model, sgsoft_apps::mapOptions (map_flags),
-                                   !colors_dir.empty () ? sgsoft_apps::Directions::Both : sgsoft_apps::Directions::Forward);
+                                   !colors_dir.empty () ? sgsoft_apps::Directions::Both
+                                                                 : sgsoft_apps::Directions::Forward,
+                                            sgsoft_apps::loadOptions (map_flags));
     std::cout << "source " << source_path << ": " << m.source.numVertices () << " vertices"
               << (m.source.isPointCloud () ? " (point cloud)" : "") << "\n"
               << "target " << target_path << ": " << m.target.numVertices () << " vertices"
@@ -53,6 +55,8 @@ main (int argc, char** argv)
               << "time: load " << m.seconds_load << " s, descriptors " << m.seconds_describe << " s, matching "
               << m.seconds_match << " s, refinement " << m.seconds_refine << " s, left-right " << m.seconds_decision
               << " s\n";
+    for (const auto& note : m.notes)
+      std::cout << "note: " << note << "\n";
     if (m.tried_alternative)
       std::cout << "left-right decision: "
                 << (m.choice == MapChoice::Direct ? "direct map" : m.choice == MapChoice::Mirrored ? "mirrored map" : "combined map")
@@ -60,8 +64,9 @@ main (int argc, char** argv)
 
     if (!map_path.empty ())
     {
-      // Lines follow the source file's vertices and name target file vertices.
-      std::vector<int> map (m.source.original_index.empty () ? m.source_to_target.size () : 0);
+      // Lines follow the source file's vertices and name target file vertices; a vertex that a
+      // removal rule (--largest-component) dropped gets -1.
+      std::vector<int> map (static_cast<std::size_t> (std::max<int> (m.source_file_vertices, m.source.numVertices ())), -1);
       for (std::size_t i = 0; i < m.source_to_target.size (); ++i)
       {
         const std::size_t file_vertex = m.source.original_index.empty () ? i : static_cast<std::size_t> (m.source.original_index[i]);

@@ -36,7 +36,7 @@ main (int argc, char** argv)
     const auto raw = readIntegerFile (labels_path, "labels");
     const auto model = sgsoft_apps::loadModelOrDefault (model_path);
     const auto m = sgsoft_apps::matchFiles (source_path, target_path, *model, sgsoft_apps::mapOptions (map_flags),
-                                   sgsoft_apps::Directions::Backward);
+                                   sgsoft_apps::Directions::Backward, sgsoft_apps::loadOptions (map_flags));
     if (static_cast<int> (raw.size ()) != m.source.numVertices ())
       throw std::runtime_error (labels_path + ": " + std::to_string (raw.size ()) + " labels for a source with " +
                                 std::to_string (m.source.numVertices ()) + " vertices (one label per vertex is needed)");

@@ -134,7 +134,7 @@ main (int argc, char** argv)
     else
       m = sgsoft_apps::matchFiles (source_path, target_path, *sgsoft_apps::loadModelOrDefault (model_path),
                                    sgsoft_apps::mapOptions (map_flags),
-                                   sgsoft_apps::Directions::Both);
+                                   sgsoft_apps::Directions::Both, sgsoft_apps::loadOptions (map_flags));
 
     std::vector<SceneShape> shapes (2);
     shapes[0].surface = m.source;

@@ -1,7 +1,9 @@
 // The network through its public API: invariance, handedness, model files and their errors.
 #include "support/test_shapes.h"
 
+#include <pcl_sgsoft/mesh/surface_validation.h>
 #include <pcl_sgsoft/model/sgsoft_model.h>
+#include <pcl_sgsoft/model/shape_inputs.h>
 
 #include <gtest/gtest.h>
 
@@ -240,6 +242,46 @@ TEST (ShapeInputs, IsolatedVerticesTakeTheirNearestMeshVertexInputs)
   EXPECT_EQ (b.centres, a.centres);
   EXPECT_EQ (b.groups, a.groups);
   EXPECT_EQ (b.ungroup.centres.row (s.numVertices ()), a.ungroup.centres.row (17));
+}
+
+TEST (ShapeInputs, ASecondComponentTakesItsNearestVerticesInputsOfTheLargest)
+{
+  // A small island (a noise fragment of a scan) must not enter the spectrum or the patches:
+  // the largest component is described alone, and the island's vertices take the inputs of
+  // their nearest vertex there.
+  const Surface body = sgsoft_test::makeBumpyShape (1200);
+  const Surface island = sgsoft_test::makeSphere (40, 0.05);
+  Surface both = body;
+  const int n = body.numVertices ();
+  both.vertices.conservativeResize (n + island.numVertices (), 3);
+  both.vertices.bottomRows (island.numVertices ()) = island.vertices.rowwise () + Eigen::RowVector3d (1.6, 0.0, 0.0);
+  both.faces.conservativeResize (body.numFaces () + island.numFaces (), 3);
+  both.faces.bottomRows (island.numFaces ()) = island.faces.array () + n;
+
+  ValidationOptions strict;
+  Surface refused = both;
+  EXPECT_THROW (validateSurface (refused, strict), SurfaceError);
+  ValidationOptions allow;
+  allow.allow_components = true;
+  Surface kept = both;
+  const ValidationReport report = validateSurface (kept, allow);
+  EXPECT_EQ (report.components, 2);
+  EXPECT_EQ (kept.numVertices (), both.numVertices ());
+  ASSERT_FALSE (report.notes.empty ());
+
+  const auto o = smallConfig ().inputs;
+  const ShapeInputs a = computeShapeInputs (body, o), b = computeShapeInputs (kept, o);
+  ASSERT_EQ (b.numVertices (), both.numVertices ());
+  EXPECT_LT ((b.features.topRows (n) - a.features).norm () / a.features.norm (), 1e-4);
+  EXPECT_EQ (b.centres, a.centres);
+  // Each island vertex takes the inputs of its own nearest body vertex.
+  for (int i = n; i < both.numVertices (); ++i)
+  {
+    Eigen::Index nearest;
+    (body.vertices.rowwise () - both.vertices.row (i)).rowwise ().squaredNorm ().minCoeff (&nearest);
+    EXPECT_LT ((b.features.row (i) - a.features.row (nearest)).norm (), 1e-5) << "island vertex " << i;
+    EXPECT_EQ (b.eigenpairs.mass[i], 0.0);
+  }
 }
 
 TEST (SGSoftModel, AModelGainingCentreDirectionsFirstComputesWhatItContinues)

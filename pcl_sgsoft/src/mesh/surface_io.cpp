@@ -238,10 +238,12 @@ readSurfaceUnchecked (const std::string& path)
 }
 
 Surface
-loadSurface (const std::string& path, const ValidationOptions& options)
+loadSurface (const std::string& path, const ValidationOptions& options, ValidationReport* report)
 {
   Surface s = readSurfaceUnchecked (path);
-  validateSurface (s, options);
+  const ValidationReport r = validateSurface (s, options);
+  if (report)
+    *report = r;
   return s;
 }
 

@@ -280,6 +280,13 @@ handleComponents (Surface& s, const ValidationOptions& options, ValidationReport
   const int largest = static_cast<int> (std::max_element (sizes.begin (), sizes.end ()) - sizes.begin ());
   const int removed =
       static_cast<int> (std::count (used.begin (), used.end (), true)) - sizes[static_cast<std::size_t> (largest)];
+  if (!options.keep_largest_component && options.allow_components)
+  {
+    report.notes.push_back (std::to_string (count) + " connected components: the largest (" +
+                            std::to_string (sizes[static_cast<std::size_t> (largest)]) + " vertices) is described, the " +
+                            std::to_string (removed) + " vertices of the others take their nearest vertex's descriptor");
+    return;
+  }
   if (!options.keep_largest_component)
     throw SurfaceError (where (s) + ": " + std::to_string (count) + " connected components (" + std::to_string (removed) +
                         " vertices outside the largest); enable keep_largest_component to drop them");
@@ -298,6 +305,7 @@ ValidationReport
 validateSurface (Surface& s, const ValidationOptions& options)
 {
   ValidationReport report;
+  report.input_vertices = s.numVertices ();
   if (s.numVertices () == 0)
     throw SurfaceError (where (s) + ": empty surface (0 vertices)");
   ensureOriginalIndex (s);

@@ -2,6 +2,7 @@
 #include <pcl_sgsoft/geodesics/farthest_point_sampling.h>
 #include <pcl_sgsoft/model/shape_inputs.h>
 #include <pcl_sgsoft/mesh/surface_properties.h>
+#include <pcl_sgsoft/mesh/surface_validation.h>
 #include <pcl_sgsoft/mesh/vertex_subset.h>
 
 #include <chrono>
@@ -131,25 +132,79 @@ handednessColumns (const ShapeInputOptions& o)
   return columns;
 }
 
+namespace {
+
+/** The vertices the network sees: those on a face of the largest connected component (every
+ * point of a cloud, whose graph geodesics bridge its pieces). */
+std::vector<bool>
+describedVertices (const Surface& surface)
+{
+  const int n = surface.numVertices ();
+  std::vector<bool> described (static_cast<std::size_t> (n), surface.isPointCloud ());
+  if (surface.isPointCloud ())
+    return described;
+  for (int f = 0; f < surface.numFaces (); ++f)
+    for (int c = 0; c < 3; ++c)
+      described[static_cast<std::size_t> (surface.faces (f, c))] = true;
+  int count = 1;
+  const std::vector<int> label = connectedComponents (surface, &count);
+  if (count <= 1)
+    return described;
+  std::vector<int> size (static_cast<std::size_t> (count), 0);
+  for (int i = 0; i < n; ++i)
+    if (described[static_cast<std::size_t> (i)])
+      ++size[static_cast<std::size_t> (label[static_cast<std::size_t> (i)])];
+  const int largest = static_cast<int> (std::max_element (size.begin (), size.end ()) - size.begin ());
+  for (int i = 0; i < n; ++i)
+    described[static_cast<std::size_t> (i)] =
+        described[static_cast<std::size_t> (i)] && label[static_cast<std::size_t> (i)] == largest;
+  return described;
+}
+
+/** For every vertex, its row among the described vertices: its own, or its Euclidean-nearest one's. */
+std::vector<int>
+describingRows (const Surface& surface, const Surface& described, const std::vector<bool>& is_described)
+{
+  const std::vector<int>& referenced = described.original_index;
+  std::vector<int> rows (is_described.size ()), others;
+  for (std::size_t i = 0; i < is_described.size (); ++i)
+    if (is_described[i])
+      rows[i] = static_cast<int> (std::lower_bound (referenced.begin (), referenced.end (), static_cast<int> (i)) -
+                                  referenced.begin ());
+    else
+      others.push_back (static_cast<int> (i));
+  if (others.empty ())
+    return rows;
+  DescriptorMatrix query (static_cast<Eigen::Index> (others.size ()), 3);
+  for (std::size_t k = 0; k < others.size (); ++k)
+    query.row (static_cast<Eigen::Index> (k)) = surface.vertices.row (others[k]).cast<float> ();
+  const auto nearest = exactNearestNeighbours (query, described.vertices.cast<float> (), DescriptorMetric::Euclidean);
+  for (std::size_t k = 0; k < others.size (); ++k)
+    rows[static_cast<std::size_t> (others[k])] = nearest.index[k];
+  return rows;
+}
+
+} // namespace
+
 ShapeInputs
 computeShapeInputs (const Surface& surface, const ShapeInputOptions& o, ShapeInputTimings* timings)
 {
   const int n = surface.numVertices ();
-  std::vector<bool> on_face (static_cast<std::size_t> (n), surface.isPointCloud ());
-  for (int f = 0; f < surface.numFaces (); ++f)
-    for (int c = 0; c < 3; ++c)
-      on_face[static_cast<std::size_t> (surface.faces (f, c))] = true;
-  if (std::find (on_face.begin (), on_face.end (), false) == on_face.end ())
+  const std::vector<bool> is_described = describedVertices (surface);
+  if (std::find (is_described.begin (), is_described.end (), false) == is_described.end ())
     return inputsOfReferencedVertices (surface, o, timings);
 
   // Isolated vertices (kept by validation so that indices match the file) have no area: left
   // in, each would add a zero eigenvalue with an eigenvector on that one vertex and shift every
-  // spectral channel. The inputs are computed without them; each takes its nearest mesh vertex's.
-  Surface faces_only = surface;
-  faces_only.original_index.clear (); // so that keepVertices maps to this surface's indices
-  keepVertices (faces_only, on_face);
-  const std::vector<int>& referenced = faces_only.original_index;
-  const ShapeInputs part = inputsOfReferencedVertices (faces_only, o, timings);
+  // spectral channel. Smaller connected components would do the same for their size. The
+  // inputs are computed on the largest component; every other vertex takes its nearest
+  // described vertex's.
+  Surface described = surface;
+  described.original_index.clear (); // so that keepVertices maps to this surface's indices
+  keepVertices (described, is_described);
+  const std::vector<int>& referenced = described.original_index;
+  const ShapeInputs part = inputsOfReferencedVertices (described, o, timings);
+  const std::vector<int> rows = describingRows (surface, described, is_described);
 
   ShapeInputs in;
   in.features.resize (n, part.features.cols ());
@@ -158,16 +213,12 @@ computeShapeInputs (const Surface& surface, const ShapeInputOptions& o, ShapeInp
   in.eigenpairs.mass = Eigen::VectorXd::Zero (n);
   in.ungroup.centres.resize (n, part.ungroup.centres.cols ());
   in.ungroup.weights.resize (n, part.ungroup.weights.cols ());
-  int row = 0; // row of `part` for vertex i: its own, or its nearest mesh vertex's
   for (int i = 0; i < n; ++i)
   {
-    if (on_face[static_cast<std::size_t> (i)])
-      row = static_cast<int> (std::lower_bound (referenced.begin (), referenced.end (), i) - referenced.begin ());
-    else
-      (faces_only.vertices.rowwise () - surface.vertices.row (i)).rowwise ().squaredNorm ().minCoeff (&row);
+    const int row = rows[static_cast<std::size_t> (i)];
     in.features.row (i) = part.features.row (row);
     in.eigenpairs.vectors.row (i) = part.eigenpairs.vectors.row (row);
-    if (on_face[static_cast<std::size_t> (i)])
+    if (is_described[static_cast<std::size_t> (i)])
       in.eigenpairs.mass[i] = part.eigenpairs.mass[row];
     in.ungroup.centres.row (i) = part.ungroup.centres.row (row);
     in.ungroup.weights.row (i) = part.ungroup.weights.row (row);

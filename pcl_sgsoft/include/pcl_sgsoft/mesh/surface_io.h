@@ -16,10 +16,12 @@ namespace sgsoft {
  *
  * Polygons (quads and larger) are fan-triangulated. The result is validated
  * and repaired with \a options (see surface_validation.h); anything that cannot
- * be repaired raises SurfaceError naming the file and the problem.
+ * be repaired raises SurfaceError naming the file and the problem. \a report, when given,
+ * receives what validation found and changed.
  */
 Surface
-loadSurface (const std::string& path, const ValidationOptions& options = ValidationOptions ());
+loadSurface (const std::string& path, const ValidationOptions& options = ValidationOptions (),
+             ValidationReport* report = nullptr);
 
 /** \brief Reads a surface without validating it (for tools that inspect broken files). */
 Surface

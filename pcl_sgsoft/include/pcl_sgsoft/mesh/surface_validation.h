@@ -26,7 +26,9 @@ namespace sgsoft {
  * (and ground truth) stay valid; geodesic solvers reach them through their
  * Euclidean-nearest mesh vertex. remove_isolated_vertices removes them instead.
  * Several connected components are rejected unless keep_largest_component
- * asks to drop the smaller ones. Removal renumbers vertices and records the
+ * asks to drop the smaller ones, or allow_components to keep them all (the
+ * network inputs are then computed on the largest, and every other vertex takes
+ * its Euclidean-nearest vertex there: see computeShapeInputs()). Removal renumbers vertices and records the
  * file's numbering in Surface::original_index.
  */
 struct ValidationOptions
@@ -36,11 +38,13 @@ struct ValidationOptions
   bool drop_non_manifold_faces = true;
   bool remove_isolated_vertices = false;
   bool keep_largest_component = false;
+  bool allow_components = false; ///< keep every component (keep_largest_component wins when both are set)
 };
 
 /** \brief What validateSurface() found and changed. */
 struct ValidationReport
 {
+  int input_vertices = 0; ///< vertices before any removal (the file's count, for a loaded surface)
   int degenerate_faces_dropped = 0;
   int duplicate_faces_dropped = 0;
   int non_manifold_faces_dropped = 0;
