@@ -14,17 +14,17 @@ namespace pcl {
 namespace sgsoft {
 namespace {
 
-/** The largest value of \a row and its first index. Eigen's maxCoeff (&index) is a scalar loop;
- * the plain maximum is vectorised, and finding it again is a short scan. */
+/** The largest (or smallest) value of \a row and its first index. Eigen's maxCoeff (&index) is a
+ * scalar loop; the plain extreme is vectorised, and finding it again is a short scan. */
 template <typename Row> float
-bestIndex (const Row& row, Eigen::Index& index)
+extremeIndex (const Row& row, bool largest, Eigen::Index& index)
 {
-  const float largest = row.maxCoeff ();
+  const float value = largest ? row.maxCoeff () : row.minCoeff ();
   const float* begin = row.data ();
-  index = std::find (begin, begin + row.size (), largest) - begin;
+  index = std::find (begin, begin + row.size (), value) - begin;
   if (index == row.size ()) // a NaN somewhere: let Eigen decide as before
-    return row.maxCoeff (&index);
-  return largest;
+    return largest ? row.maxCoeff (&index) : row.minCoeff (&index);
+  return value;
 }
 
 } // namespace
@@ -74,14 +74,11 @@ exactNearestNeighbours (const DescriptorMatrix& query, const DescriptorMatrix& r
       Eigen::Index best;
       const auto i = static_cast<std::size_t> (start + r);
       if (metric == DescriptorMetric::Cosine)
-        out.score[i] = bestIndex (products.row (r), best);
+        out.score[i] = extremeIndex (products.row (r), true, best);
       else
       {
         distances = ref_sq - 2.0f * products.row (r);
-        const float smallest = distances.minCoeff (); // vectorised; the index is found below
-        best = std::find (distances.data (), distances.data () + distances.size (), smallest) - distances.data ();
-        if (best == distances.size ())
-          distances.minCoeff (&best);
+        extremeIndex (distances, false, best);
         out.score[i] = (qry.row (start + r) - ref.row (best)).squaredNorm ();
       }
       out.index[i] = static_cast<int> (best);

@@ -1,16 +1,14 @@
-#include "../stopwatch.h"
-#include "../blas_threads.h"
-
 #include <pcl_sgsoft/registration/dense_map.h>
 #include <pcl_sgsoft/registration/map_orientation.h>
 
-#include <chrono>
+#include "../blas_threads.h"
+#include "../stopwatch.h"
+
 #include <stdexcept>
 
 namespace pcl {
 namespace sgsoft {
 namespace {
-
 
 std::vector<int>
 refined (const DescribedShape& source, const DescribedShape& target, const std::vector<int>& map,

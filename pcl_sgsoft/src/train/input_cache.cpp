@@ -29,6 +29,7 @@ cachedStoredInputs (const std::string& mesh_path, const Surface& surface, const 
     return loadShapeInputs (file.string ());
   fs::create_directories (file.parent_path ());
   ShapeInputs in = computeShapeInputs (surface, o);
+  in.eigenpairs = Eigenpairs (); // not stored: a later read gives the same
   saveShapeInputs (file.string () + ".part", in);
   fs::rename (file.string () + ".part", file);
   return in;
@@ -41,7 +42,11 @@ cachedShapeInputs (const std::string& mesh_path, const Surface& surface, const S
                    const std::string& cache_dir)
 {
   if (cache_dir.empty ())
-    return computeShapeInputs (surface, o);
+  {
+    ShapeInputs in = computeShapeInputs (surface, o);
+    in.eigenpairs = Eigenpairs ();
+    return in;
+  }
   // The cache holds inputs before completeShapeInputs() (orientation channels and centre
   // directions, milliseconds to add; odd local moments kept), so caches made before those
   // options existed stay valid.

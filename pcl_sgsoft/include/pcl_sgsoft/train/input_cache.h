@@ -12,7 +12,9 @@ namespace pcl {
 namespace sgsoft {
 
 /** \brief The inputs of \a surface (read from \a mesh_path), from \a cache_dir/inputs when the
- * file and the options are unchanged; computed and stored otherwise (no cache when empty). */
+ * file and the options are unchanged; computed and stored otherwise (no cache when empty).
+ * Without the Laplacian eigenpairs (ShapeInputs::eigenpairs), which only map refinement uses:
+ * the same inputs whether read or computed, and 2.5 MB less per 5k shape in a training set. */
 ShapeInputs
 cachedShapeInputs (const std::string& mesh_path, const Surface& surface, const ShapeInputOptions& options,
                    const std::string& cache_dir);
