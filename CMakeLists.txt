@@ -18,6 +18,10 @@ option(SGSOFT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SGSOFT_BUILD_APPS "Build the applications" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
+# Installed apps and libraries find the libraries installed beside them, from any prefix.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+include(SGSoftSanitizers)
 include(SGSoftDependencies)
 
 # Caches (geodesic matrices, descriptors) live in the build tree by default,
@@ -44,6 +48,9 @@ if(SGSOFT_BUILD_EXAMPLES)
 endif()
 if(SGSOFT_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(SGSOFT_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 include(SGSoftPackaging)

@@ -1,6 +1,7 @@
 #include "cli.h"
 
 #include <iostream>
+#include <new>
 
 namespace sgsoft_apps {
 
@@ -24,6 +25,11 @@ runApp (CLI::App& app, int argc, char** argv, const std::function<void ()>& body
   try
   {
     body ();
+  }
+  catch (const std::bad_alloc&)
+  {
+    std::cerr << app.get_name () << ": out of memory (the inputs are too large for this machine)\n";
+    return 1;
   }
   catch (const std::exception& e)
   {
@@ -49,6 +55,10 @@ addMapOptions (CLI::App& app, MapFlags& flags)
                 "Keep only the largest connected component of each shape (by default several are matched as "
                 "a whole: the largest is described, the other vertices take their nearest vertex's descriptor)")
       ->group ("Loading");
+  app.add_option ("--max-vertices", flags.max_vertices,
+                  "Refuse input files that claim more vertices than this (faces: four times as many)")
+      ->capture_default_str ()
+      ->group ("Loading");
 }
 
 pcl::sgsoft::ValidationOptions
@@ -57,6 +67,7 @@ loadOptions (const MapFlags& flags)
   pcl::sgsoft::ValidationOptions o;
   o.allow_components = true;
   o.keep_largest_component = flags.largest_component;
+  o.max_vertices = flags.max_vertices;
   return o;
 }
 

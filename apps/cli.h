@@ -19,13 +19,15 @@ namespace sgsoft_apps {
 int
 runApp (CLI::App& app, int argc, char** argv, const std::function<void ()>& body);
 
-/** What the matching apps share: --raw, --zoomout F L S, --left-right, --largest-component. */
+/** What the matching apps share: --raw, --zoomout F L S, --left-right, --largest-component,
+ * --max-vertices N. */
 struct MapFlags
 {
   bool raw = false;
   bool left_right = false;
   std::vector<int> zoomout; ///< first, last, step; empty = the defaults
   bool largest_component = false;
+  std::size_t max_vertices = pcl::sgsoft::kDefaultMaxVertices;
 };
 
 /** Adds the MapFlags options to \a app, in an option group of their own. */
@@ -38,7 +40,7 @@ mapOptions (const MapFlags& flags);
 
 /** How the matching apps load shapes: several connected components are matched as a whole
  * (the largest described, the rest through their nearest vertices, with a note), or with
- * --largest-component only the largest is kept. */
+ * --largest-component only the largest is kept; files claiming more than --max-vertices are refused. */
 pcl::sgsoft::ValidationOptions
 loadOptions (const MapFlags& flags);
 

@@ -5,6 +5,7 @@
 //   sgsoft_eval --method NAME --dataset DIR [--dataset DIR ...] [--pairs N]
 //               [--save-maps OUTDIR] [--report OUT.json] [--refine] ...   (--help lists them all)
 #include "app_support.h"
+#include <pcl_sgsoft/atomic_file.h>
 #include "cli.h"
 
 #include <pcl_sgsoft/eval/evaluation.h>
@@ -47,7 +48,9 @@ writeReports (const std::string& report, const std::vector<DatasetResult>& resul
     fs::create_directories (fs::path (report).parent_path ());
   writeJsonReport (report, results);
   const fs::path base = fs::path (report).replace_extension ();
-  std::ofstream (base.string () + ".md") << "Measured " << machineDescription () << "\n\n" << markdownTable (results);
+  writeFileAtomically (base.string () + ".md", [&] (std::ostream& out) {
+    out << "Measured " << machineDescription () << "\n\n" << markdownTable (results);
+  });
   if (can_plot)
     writeCurvePlot (base.string () + ".png", results);
   std::cerr << "report: " << report << ", " << base.string () << ".md"

@@ -8,6 +8,7 @@
 //   --colors  OUTDIR/source.ply and OUTDIR/target.ply, the target coloured through the map
 //   --gt      prints the mean geodesic error (x100, units of sqrt(target area)) under ground truth
 #include "app_support.h"
+#include <pcl_sgsoft/atomic_file.h>
 #include "cli.h"
 
 #include <pcl_sgsoft/eval/evaluation.h>
@@ -80,11 +81,10 @@ main (int argc, char** argv)
     }
     if (!scores_path.empty ())
     {
-      std::ofstream out (scores_path);
-      for (float s : m.similarity)
-        out << s << "\n";
-      if (!out)
-        throw std::runtime_error (scores_path + ": cannot write");
+      writeFileAtomically (scores_path, [&] (std::ostream& out) {
+        for (float s : m.similarity)
+          out << s << "\n";
+      });
       std::cout << "scores: " << scores_path << "\n";
     }
     if (!colors_dir.empty ())

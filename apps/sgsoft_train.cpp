@@ -7,6 +7,7 @@
 // sgsoft_train --average OUT.sgsoft A.sgsoft B.sgsoft ...: writes the parameter-wise mean of
 // models of one configuration (checkpoint averaging).
 #include "cli.h"
+#include <pcl_sgsoft/atomic_file.h>
 
 #include <pcl_sgsoft/model/sgsoft_model.h>
 #include <pcl_sgsoft/train/trainer.h>
@@ -44,11 +45,10 @@ validate (pcl::sgsoft::TrainConfig config, const std::string& model_path, const 
   const double error = pcl::sgsoft::validateModel (config, *model, &per_shape);
   if (!per_shape_path.empty ())
   {
-    std::ofstream out (per_shape_path);
-    for (const auto& [name, e] : per_shape)
-      out << name << '\t' << 100.0 * e << '\n';
-    if (!out)
-      throw std::runtime_error (per_shape_path + ": cannot write");
+    pcl::sgsoft::writeFileAtomically (per_shape_path, [&] (std::ostream& out) {
+      for (const auto& [name, e] : per_shape)
+        out << name << '\t' << 100.0 * e << '\n';
+    });
   }
   std::cout << "validation error x100 " << 100.0 * error << " (" << model_path << ")\n";
 }

@@ -3,6 +3,7 @@
 // target: each target vertex takes the label of the source vertex whose descriptor is most
 // similar. --colors writes the target with one colour per label.
 #include "app_support.h"
+#include <pcl_sgsoft/atomic_file.h>
 #include "cli.h"
 
 #include <pcl_sgsoft/eval/benchmark_dataset.h>
@@ -40,17 +41,17 @@ main (int argc, char** argv)
     if (static_cast<int> (raw.size ()) != m.source.numVertices ())
       throw std::runtime_error (labels_path + ": " + std::to_string (raw.size ()) + " labels for a source with " +
                                 std::to_string (m.source.numVertices ()) + " vertices (one label per vertex is needed)");
-    std::ofstream out (out_path);
     std::map<long, int> counts;
     std::vector<long> target_labels (static_cast<std::size_t> (m.target.numVertices ()));
     for (int t = 0; t < m.target.numVertices (); ++t)
     {
       target_labels[static_cast<std::size_t> (t)] = raw[static_cast<std::size_t> (m.target_to_source[static_cast<std::size_t> (t)])];
-      out << target_labels[static_cast<std::size_t> (t)] << "\n";
       ++counts[target_labels[static_cast<std::size_t> (t)]];
     }
-    if (!out)
-      throw std::runtime_error (out_path + ": cannot write");
+    pcl::sgsoft::writeFileAtomically (out_path, [&] (std::ostream& out) {
+      for (long label : target_labels)
+        out << label << "\n";
+    });
     std::cout << "labels: " << out_path << " (" << m.target.numVertices () << " target vertices, "
               << counts.size () << " distinct labels)\n";
     if (!colors_path.empty ())

@@ -2,6 +2,7 @@
 # the .cpp files (except the opt-in mesh/cgal_conversions.h).
 add_library(pcl_sgsoft SHARED
   src/mesh/surface_io.cpp
+  src/mesh/header_checks.cpp
   src/mesh/surface_validation.cpp
   src/mesh/surface_properties.cpp
   src/mesh/pcl_conversions.cpp
@@ -47,6 +48,7 @@ add_library(pcl_sgsoft SHARED
   src/eval/sgsoft_method.cpp
   src/features/sgsoft_feature.cpp
   src/point_types.cpp
+  src/atomic_file.cpp
   src/eval/evaluation.cpp
   src/eval/report.cpp
   src/synth/makehuman_assets.cpp

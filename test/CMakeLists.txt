@@ -22,6 +22,8 @@ set(SGSOFT_TESTS
   test_point_clouds
   test_handedness
   test_map_refinement
+  test_bad_input
+  test_reliability
 )
 foreach(name ${SGSOFT_TESTS})
   add_executable(${name} ${name}.cpp)

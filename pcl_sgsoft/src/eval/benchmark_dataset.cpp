@@ -1,6 +1,7 @@
 #include <pcl_sgsoft/eval/benchmark_dataset.h>
 
 #include <algorithm>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -228,9 +229,9 @@ readVts (const std::string& path)
   std::vector<int> idx;
   for (long v : values)
   {
-    if (v < 1)
+    if (v < 1 || v > std::numeric_limits<int>::max ())
       throw std::runtime_error (path + ": line " + std::to_string (idx.size () + 1) + " holds " + std::to_string (v) +
-                                ", but .vts indices are 1-based");
+                                ", not a 1-based .vts vertex index");
     idx.push_back (static_cast<int> (v - 1));
   }
   return idx;

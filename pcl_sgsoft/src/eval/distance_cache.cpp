@@ -1,4 +1,5 @@
 #include <pcl_sgsoft/eval/distance_cache.h>
+#include <pcl_sgsoft/atomic_file.h>
 #include <pcl_sgsoft/geodesics/heat_method.h>
 
 #include <cmath>
@@ -75,16 +76,13 @@ writeCached (const fs::path& file, std::uint64_t key, std::int64_t n, const std:
   h.rows = n;
   h.cols = n;
   h.scale = scale;
-  // Write to a temporary name and rename, so an interrupted run never leaves a truncated cache entry.
-  const fs::path tmp = file.string () + ".part";
-  {
-    std::ofstream out (tmp, std::ios::binary);
-    out.write (reinterpret_cast<const char*> (&h), sizeof h);
-    out.write (reinterpret_cast<const char*> (q.data ()), static_cast<std::streamsize> (q.size () * sizeof (std::uint16_t)));
-    if (!out)
-      throw std::runtime_error (tmp.string () + ": cannot write geodesic cache");
-  }
-  fs::rename (tmp, file);
+  writeFileAtomically (
+      file.string (),
+      [&] (std::ostream& out) {
+        out.write (reinterpret_cast<const char*> (&h), sizeof h);
+        out.write (reinterpret_cast<const char*> (q.data ()), static_cast<std::streamsize> (q.size () * sizeof (std::uint16_t)));
+      },
+      true);
 }
 
 } // namespace

@@ -1,4 +1,5 @@
 #include "../stopwatch.h"
+#include <pcl_sgsoft/atomic_file.h>
 #include <pcl_sgsoft/eval/distance_cache.h>
 #include <pcl_sgsoft/eval/evaluation.h>
 #include <pcl_sgsoft/eval/geodesic_error.h>
@@ -8,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <limits>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -88,17 +90,20 @@ formatEta (double seconds)
 void
 writeMap (const std::string& path, const std::vector<int>& map)
 {
-  std::ofstream out (path);
-  if (!out)
-    throw std::runtime_error (path + ": cannot write map file");
-  for (int t : map)
-    out << t << '\n';
+  writeFileAtomically (path, [&] (std::ostream& out) {
+    for (int t : map)
+      out << t << '\n';
+  });
 }
 
 std::vector<int>
 readMap (const std::string& path)
 {
   const auto values = readIntegerFile (path, "map file");
+  for (std::size_t i = 0; i < values.size (); ++i)
+    if (values[i] < -1 || values[i] > std::numeric_limits<int>::max ())
+      throw std::runtime_error (path + ": line " + std::to_string (i + 1) + " holds " + std::to_string (values[i]) +
+                                ", not a vertex index (or -1 for an unmatched vertex)");
   return std::vector<int> (values.begin (), values.end ());
 }
 

@@ -1,4 +1,5 @@
 #include <pcl_sgsoft/eval/report.h>
+#include <pcl_sgsoft/atomic_file.h>
 
 #include <nlohmann/json.hpp>
 
@@ -65,10 +66,7 @@ writeJsonReport (const std::string& path, const std::vector<DatasetResult>& resu
     j["per_pair"] = per_pair;
     doc["results"].push_back (j);
   }
-  std::ofstream out (path);
-  if (!out)
-    throw std::runtime_error (path + ": cannot write report");
-  out << doc.dump (2) << '\n';
+  writeFileAtomically (path, [&] (std::ostream& out) { out << doc.dump (2) << '\n'; });
 }
 
 std::string

@@ -1,4 +1,7 @@
 #include <pcl_sgsoft/field/correspondence_field.h>
+#include <pcl_sgsoft/atomic_file.h>
+
+#include "../binary_io.h"
 #include <pcl_sgsoft/mesh/surface_properties.h>
 
 #include <algorithm>
@@ -81,10 +84,8 @@ constexpr char kFieldMagic[8] = {'S', 'G', 'F', 'I', 'E', 'L', 'D', '1'};
 void
 saveCorrespondenceField (const std::string& path, const CorrespondenceField& f)
 {
-  std::ofstream out (path, std::ios::binary);
-  if (!out)
-    throw std::runtime_error (path + ": cannot write correspondence field");
   const std::int64_t n = f.weights.rows (), nnz = f.weights.nonZeros ();
+  writeFileAtomically (path, [&] (std::ostream& out) {
   out.write (kFieldMagic, 8);
   out.write (reinterpret_cast<const char*> (&n), sizeof n);
   out.write (reinterpret_cast<const char*> (&nnz), sizeof nnz);
@@ -92,9 +93,24 @@ saveCorrespondenceField (const std::string& path, const CorrespondenceField& f)
   out.write (reinterpret_cast<const char*> (f.weights.innerIndexPtr ()), static_cast<std::streamsize> (nnz * sizeof (int)));
   out.write (reinterpret_cast<const char*> (f.weights.valuePtr ()), static_cast<std::streamsize> (nnz * sizeof (float)));
   out.write (reinterpret_cast<const char*> (f.neighbourhood_size.data ()), static_cast<std::streamsize> (n * sizeof (int)));
-  if (!out)
-    throw std::runtime_error (path + ": write failed");
+  }, true);
 }
+
+namespace {
+
+/** Row offsets that start at 0, never decrease and end at nnz; columns inside [0, n). */
+bool
+validSparseStructure (const std::vector<int>& outer, const std::vector<int>& inner, std::int64_t n)
+{
+  if (outer.front () != 0 || outer.back () != static_cast<std::int64_t> (inner.size ()))
+    return false;
+  for (std::size_t r = 1; r < outer.size (); ++r)
+    if (outer[r] < outer[r - 1])
+      return false;
+  return std::all_of (inner.begin (), inner.end (), [n] (int c) { return c >= 0 && c < n; });
+}
+
+} // namespace
 
 CorrespondenceField
 loadCorrespondenceField (const std::string& path)
@@ -107,8 +123,15 @@ loadCorrespondenceField (const std::string& path)
   in.read (magic, 8);
   in.read (reinterpret_cast<char*> (&n), sizeof n);
   in.read (reinterpret_cast<char*> (&nnz), sizeof nnz);
-  if (!in || std::string (magic, 8) != std::string (kFieldMagic, 8) || n <= 0 || nnz < n || nnz > n * n)
+  if (!in || std::string (magic, 8) != std::string (kFieldMagic, 8) || n <= 0 || nnz < n || n > (1 << 30) || nnz > (1ll << 40) || nnz > n * n)
     throw std::runtime_error (path + ": not a correspondence field file");
+  // The file's exact length follows from n and nnz: a truncated or padded file is refused here.
+  const auto expected = static_cast<std::uint64_t> ((n + 1) * sizeof (int) + nnz * (sizeof (int) + sizeof (float)) +
+                                                    n * sizeof (int));
+  if (remainingBytes (in) != expected)
+    throw std::runtime_error (path + ": truncated or corrupt correspondence field file (" +
+                              std::to_string (remainingBytes (in)) + " bytes of data, " + std::to_string (expected) +
+                              " expected)");
   std::vector<int> outer (static_cast<std::size_t> (n + 1)), inner (static_cast<std::size_t> (nnz));
   std::vector<float> values (static_cast<std::size_t> (nnz));
   CorrespondenceField f;
@@ -117,8 +140,8 @@ loadCorrespondenceField (const std::string& path)
   in.read (reinterpret_cast<char*> (inner.data ()), static_cast<std::streamsize> (nnz * sizeof (int)));
   in.read (reinterpret_cast<char*> (values.data ()), static_cast<std::streamsize> (nnz * sizeof (float)));
   in.read (reinterpret_cast<char*> (f.neighbourhood_size.data ()), static_cast<std::streamsize> (n * sizeof (int)));
-  if (!in || outer.back () != nnz)
-    throw std::runtime_error (path + ": truncated correspondence field file");
+  if (!in || !validSparseStructure (outer, inner, n))
+    throw std::runtime_error (path + ": corrupt correspondence field file (row offsets or column indices out of range)");
   f.weights = Eigen::Map<const Eigen::SparseMatrix<float, Eigen::RowMajor>> (n, n, nnz, outer.data (), inner.data (),
                                                                               values.data ());
   return f;

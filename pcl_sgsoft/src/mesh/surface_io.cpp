@@ -1,3 +1,6 @@
+#include "header_checks.h"
+
+#include <pcl_sgsoft/atomic_file.h>
 #include <pcl_sgsoft/mesh/surface_io.h>
 #include <pcl_sgsoft/mesh/pcl_conversions.h>
 
@@ -101,7 +104,7 @@ nextDataLine (std::istream& in, std::string& line)
 }
 
 Surface
-readOff (const std::string& path)
+readOff (const std::string& path, std::size_t max_vertices)
 {
   auto in = openOrThrow (path);
   std::string line;
@@ -122,6 +125,12 @@ readOff (const std::string& path)
   }
   if (nv < 0 || nf < 0)
     throw SurfaceError (path + ": invalid vertex/face counts");
+  // At least "0 0 0" per vertex and one character per face: a lying header is refused
+  // before anything is allocated for it.
+  const auto position = static_cast<std::uint64_t> (std::max<std::streamoff> (in.tellg (), 0));
+  const auto size = detail::fileSizeOrThrow (path);
+  detail::checkClaimedCounts (path, static_cast<std::uint64_t> (nv), static_cast<std::uint64_t> (nf), 5.0, 1.0,
+                              size - std::min (position, size), max_vertices);
   std::vector<Eigen::Vector3d> points (static_cast<std::size_t> (nv));
   for (long i = 0; i < nv; ++i)
   {
@@ -155,8 +164,20 @@ readOff (const std::string& path)
   return assemble (path, points, polygons);
 }
 
+/** An OBJ face corner ("v", "v/vt", "v//vn", "v/vt/vn"; negative counts from the end) as a 0-based index. */
+long
+objVertexIndex (const std::string& path, long line_no, const std::string& token, std::size_t vertices)
+{
+  const std::string number = token.substr (0, token.find ('/'));
+  char* end = nullptr;
+  const long idx = std::strtol (number.c_str (), &end, 10);
+  if (number.empty () || *end != '\0')
+    throw SurfaceError (path + ":" + std::to_string (line_no) + ": face corner '" + token + "' is not a vertex index");
+  return idx < 0 ? static_cast<long> (vertices) + idx : idx - 1;
+}
+
 Surface
-readObj (const std::string& path)
+readObj (const std::string& path, std::size_t max_vertices)
 {
   auto in = openOrThrow (path);
   std::vector<Eigen::Vector3d> points;
@@ -175,17 +196,16 @@ readObj (const std::string& path)
       if (!readPoint (line.c_str () + line.find ('v') + 1, p))
         throw SurfaceError (path + ":" + std::to_string (line_no) + ": vertex without three coordinates");
       points.push_back (p);
+      if (points.size () > max_vertices)
+        throw SurfaceError (path + ": more than " + std::to_string (max_vertices) +
+                            " vertices, the limit (raise it with --max-vertices)");
     }
     else if (tag == "f")
     {
       std::vector<long> poly;
       std::string token;
       while (ls >> token)
-      {
-        // "v", "v/vt", "v//vn", "v/vt/vn"; negative indices count from the end.
-        const long idx = std::stol (token.substr (0, token.find ('/')));
-        poly.push_back (idx < 0 ? static_cast<long> (points.size ()) + idx : idx - 1);
-      }
+        poly.push_back (objVertexIndex (path, line_no, token, points.size ()));
       polygons.push_back (std::move (poly));
     }
   }
@@ -193,8 +213,9 @@ readObj (const std::string& path)
 }
 
 Surface
-readPcd (const std::string& path)
+readPcd (const std::string& path, std::size_t max_vertices)
 {
+  detail::checkPcdHeader (path, max_vertices);
   pcl::PCLPointCloud2 blob;
   if (pcl::io::loadPCDFile (path, blob) < 0)
     throw SurfaceError (path + ": cannot read PCD file");
@@ -204,8 +225,9 @@ readPcd (const std::string& path)
 }
 
 Surface
-readPly (const std::string& path)
+readPly (const std::string& path, std::size_t max_vertices)
 {
+  detail::checkPlyHeader (path, max_vertices);
   pcl::PolygonMesh mesh;
   pcl::PLYReader reader;
   if (reader.read (path, mesh) < 0)
@@ -216,7 +238,7 @@ readPly (const std::string& path)
 } // namespace
 
 Surface
-readSurfaceUnchecked (const std::string& path)
+readSurfaceUnchecked (const std::string& path, std::size_t max_vertices)
 {
   {
     std::ifstream probe (path);
@@ -227,20 +249,20 @@ readSurfaceUnchecked (const std::string& path)
   }
   const std::string ext = lowerExtension (path);
   if (ext == "off")
-    return readOff (path);
+    return readOff (path, max_vertices);
   if (ext == "obj")
-    return readObj (path);
+    return readObj (path, max_vertices);
   if (ext == "ply")
-    return readPly (path);
+    return readPly (path, max_vertices);
   if (ext == "pcd")
-    return readPcd (path);
+    return readPcd (path, max_vertices);
   throw SurfaceError (path + ": unknown surface format '." + ext + "' (expected .off, .obj, .ply or .pcd)");
 }
 
 Surface
 loadSurface (const std::string& path, const ValidationOptions& options, ValidationReport* report)
 {
-  Surface s = readSurfaceUnchecked (path);
+  Surface s = readSurfaceUnchecked (path, options.max_vertices);
   const ValidationReport r = validateSurface (s, options);
   if (report)
     *report = r;
@@ -250,9 +272,19 @@ loadSurface (const std::string& path, const ValidationOptions& options, Validati
 void
 saveOff (const std::string& path, const Surface& surface)
 {
-  std::ofstream out (path);
-  if (!out)
-    throw SurfaceError (path + ": cannot open file for writing");
+  writeFileAtomically (path, [&] (std::ostream& out) { writeOff (out, surface); });
+}
+
+void
+savePly (const std::string& path, const Surface& surface,
+         const Eigen::Matrix<unsigned char, Eigen::Dynamic, 3, Eigen::RowMajor>& rgb)
+{
+  writeFileAtomically (path, [&] (std::ostream& out) { writePly (out, surface, rgb); });
+}
+
+void
+writeOff (std::ostream& out, const Surface& surface)
+{
   out.precision (9);
   out << "OFF\n" << surface.numVertices () << ' ' << surface.numFaces () << " 0\n";
   for (int i = 0; i < surface.numVertices (); ++i)
@@ -262,13 +294,10 @@ saveOff (const std::string& path, const Surface& surface)
 }
 
 void
-savePly (const std::string& path, const Surface& surface,
-         const Eigen::Matrix<unsigned char, Eigen::Dynamic, 3, Eigen::RowMajor>& rgb)
+writePly (std::ostream& out, const Surface& surface,
+          const Eigen::Matrix<unsigned char, Eigen::Dynamic, 3, Eigen::RowMajor>& rgb)
 {
   const bool colours = rgb.rows () == surface.numVertices () && rgb.rows () > 0;
-  std::ofstream out (path);
-  if (!out)
-    throw SurfaceError (path + ": cannot open file for writing");
   out.precision (9);
   out << "ply\nformat ascii 1.0\nelement vertex " << surface.numVertices ()
       << "\nproperty float x\nproperty float y\nproperty float z\n";

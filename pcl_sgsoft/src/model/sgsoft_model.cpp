@@ -1,4 +1,5 @@
 #include "sgsoft_model_impl.h"
+#include <pcl_sgsoft/atomic_file.h>
 #include "threading.h"
 
 #include <filesystem>
@@ -93,17 +94,14 @@ SGSoftModel::save (const std::string& path) const
   torch::serialize::OutputArchive net;
   impl_->network->save (net);
   archive.write ("network", net);
-  // Write then rename, so a crash never leaves a half-written model under the final name.
-  const std::string tmp = path + ".part";
   try
   {
-    archive.save_to (tmp);
+    replaceFileAtomically (path, [&] (const std::string& temporary) { archive.save_to (temporary); });
   }
   catch (const std::exception& e)
   {
     throw ModelError (path + ": cannot write model (" + e.what () + ")");
   }
-  std::filesystem::rename (tmp, path);
 }
 
 namespace {

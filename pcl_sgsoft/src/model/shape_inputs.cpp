@@ -1,6 +1,9 @@
 #include "../stopwatch.h"
 #include <pcl_sgsoft/geodesics/farthest_point_sampling.h>
 #include <pcl_sgsoft/model/shape_inputs.h>
+#include <pcl_sgsoft/atomic_file.h>
+
+#include "../binary_io.h"
 #include <pcl_sgsoft/mesh/surface_properties.h>
 #include <pcl_sgsoft/mesh/surface_validation.h>
 #include <pcl_sgsoft/mesh/vertex_subset.h>
@@ -36,8 +39,9 @@ readMatrix (std::istream& in, M& m)
   std::int64_t r = 0, c = 0;
   in.read (reinterpret_cast<char*> (&r), sizeof r);
   in.read (reinterpret_cast<char*> (&c), sizeof c);
-  if (!in || r < 0 || c < 0 || r * c > (1ll << 32))
-    throw std::runtime_error ("corrupt shape-input file");
+  if (!in || r < 0 || c < 0 || r > (1ll << 32) || c > (1ll << 32) ||
+      static_cast<std::uint64_t> (r) * static_cast<std::uint64_t> (c) * sizeof (typename M::Scalar) > remainingBytes (in))
+    throw std::runtime_error ("corrupt or truncated shape-input file (a matrix larger than the file)");
   m.resize (r, c);
   in.read (reinterpret_cast<char*> (m.data ()), static_cast<std::streamsize> (r * c * sizeof (typename M::Scalar)));
 }
@@ -70,6 +74,13 @@ ShapeInputs
 inputsOfReferencedVertices (const Surface& surface, const ShapeInputOptions& o, ShapeInputTimings* timings)
 {
   ShapeInputTimings t;
+  // The spectral inputs need more vertices than eigenpairs; say so here, naming the file,
+  // rather than let the eigensolver fail deep inside.
+  if (surface.numVertices () <= o.spectral.eigenpairs)
+    throw SurfaceError ((surface.origin.empty () ? std::string ("the surface") : surface.origin) + ": " +
+                        std::to_string (surface.numVertices ()) +
+                        " vertices are described (the largest connected component), and the model needs at least " +
+                        std::to_string (o.spectral.eigenpairs + 1) + " (subdivide or resample the shape)");
   Surface unit = surface;
   normalizeToUnitArea (unit);
   const int n = unit.numVertices ();
@@ -265,20 +276,42 @@ mirrorShapeInputs (const ShapeInputOptions& o, ShapeInputs& in)
 void
 saveShapeInputs (const std::string& path, const ShapeInputs& in)
 {
-  std::ofstream out (path, std::ios::binary);
-  if (!out)
-    throw std::runtime_error (path + ": cannot write shape inputs");
-  out.write (kInputsMagic, 8);
-  writeMatrix (out, in.features);
-  writeMatrix (out, Eigen::Map<const Eigen::VectorXi> (in.centres.data (), static_cast<Eigen::Index> (in.centres.size ())));
-  writeMatrix (out, in.groups);
-  writeMatrix (out, in.group_distances);
-  writeMatrix (out, in.ungroup.centres);
-  writeMatrix (out, in.ungroup.weights);
-  writeMatrix (out, in.centre_distances);
-  if (!out)
-    throw std::runtime_error (path + ": write failed");
+  writeFileAtomically (
+      path,
+      [&] (std::ostream& out) {
+        out.write (kInputsMagic, 8);
+        writeMatrix (out, in.features);
+        writeMatrix (out, Eigen::Map<const Eigen::VectorXi> (in.centres.data (), static_cast<Eigen::Index> (in.centres.size ())));
+        writeMatrix (out, in.groups);
+        writeMatrix (out, in.group_distances);
+        writeMatrix (out, in.ungroup.centres);
+        writeMatrix (out, in.ungroup.weights);
+        writeMatrix (out, in.centre_distances);
+      },
+      true);
 }
+
+namespace {
+
+/** Refuses loaded inputs whose parts disagree in size or index outside their range, so that a
+ * corrupt file never reaches the network. */
+void
+checkLoadedInputs (const std::string& path, const ShapeInputs& s)
+{
+  const auto n = s.features.rows ();
+  const auto g = static_cast<Eigen::Index> (s.centres.size ());
+  const auto in_range = [] (const auto& m, Eigen::Index end) {
+    return m.size () == 0 || (m.minCoeff () >= 0 && m.maxCoeff () < end);
+  };
+  const bool consistent = s.groups.rows () == g && s.group_distances.rows () == g && s.ungroup.centres.rows () == n &&
+                          s.ungroup.weights.rows () == n && s.ungroup.weights.cols () == s.ungroup.centres.cols () &&
+                          std::all_of (s.centres.begin (), s.centres.end (), [n] (int c) { return c >= 0 && c < n; }) &&
+                          in_range (s.groups, n) && in_range (s.ungroup.centres, g) && s.features.allFinite ();
+  if (!consistent)
+    throw std::runtime_error (path + ": corrupt shape-input file (sizes or indices disagree)");
+}
+
+} // namespace
 
 ShapeInputs
 loadShapeInputs (const std::string& path)
@@ -309,6 +342,7 @@ loadShapeInputs (const std::string& path)
   if (!in)
     throw std::runtime_error (path + ": truncated shape-input file");
   s.centres.assign (centres.data (), centres.data () + centres.size ());
+  checkLoadedInputs (path, s);
   return s;
 }
 

@@ -1,4 +1,5 @@
 #include <pcl_sgsoft/synth/human_template.h>
+#include <pcl_sgsoft/atomic_file.h>
 
 #include <pcl_sgsoft/mesh/surface_io.h>
 #include <pcl_sgsoft/descriptors/descriptor_matching.h>
@@ -23,11 +24,10 @@ startsWith (const std::string& s, const char* prefix)
 void
 writeLines (const std::string& path, const std::vector<int>& values)
 {
-  std::ofstream out (path);
-  for (int v : values)
-    out << v << "\n";
-  if (!out)
-    throw std::runtime_error (path + ": cannot write");
+  writeFileAtomically (path, [&] (std::ostream& out) {
+    for (int v : values)
+      out << v << "\n";
+  });
 }
 
 std::vector<int>

@@ -1,4 +1,5 @@
 #include <pcl_sgsoft/train/synthetic_set.h>
+#include <pcl_sgsoft/atomic_file.h>
 
 #include <pcl_sgsoft/eval/distance_cache.h>
 #include <pcl_sgsoft/geodesics/geodesic_solver.h>
@@ -82,11 +83,10 @@ makeVariant (const AnchoredSurface& body, int k, std::mt19937_64& rng)
 void
 writeAnchors (const std::string& path, const std::vector<int>& anchors)
 {
-  std::ofstream out (path + ".part");
-  for (int a : anchors)
-    out << a << "\n";
-  out.close ();
-  fs::rename (path + ".part", path);
+  writeFileAtomically (path, [&] (std::ostream& out) {
+    for (int a : anchors)
+      out << a << "\n";
+  });
 }
 
 std::vector<int>

@@ -1,4 +1,5 @@
 #include "../model/sgsoft_model_impl.h"
+#include <pcl_sgsoft/atomic_file.h>
 #include "../model/threading.h"
 
 #include <pcl_sgsoft/descriptors/descriptor_matching.h>
@@ -302,8 +303,7 @@ saveCheckpoint (const fs::path& checkpoint, int step, SGSoftNetwork& net, torch:
   archive.write ("network", net_archive);
   archive.write ("optimizer", opt_archive);
   archive.write ("step", c10::IValue (static_cast<int64_t> (step)));
-  archive.save_to (checkpoint.string () + ".part");
-  fs::rename (checkpoint.string () + ".part", checkpoint);
+  replaceFileAtomically (checkpoint.string (), [&] (const std::string& temporary) { archive.save_to (temporary); });
   model.save ((checkpoint.parent_path () / "latest.sgsoft").string ());
 }
 

@@ -1,4 +1,5 @@
 #include <pcl_sgsoft/eval/benchmark_dataset.h>
+#include <pcl_sgsoft/atomic_file.h>
 #include <pcl_sgsoft/eval/distance_cache.h>
 #include <pcl_sgsoft/mesh/surface_io.h>
 #include <pcl_sgsoft/mesh/surface_properties.h>
@@ -62,14 +63,12 @@ cachedVariant (const std::string& mesh_path, const Surface& surface, int k, cons
     const double e = edge (), stretch = 1.8 + 1.7 * u (rng), variation = 0.3 + 0.4 * u (rng);
     v = remeshAnisotropic (start, e, stretch, variation, rng);
   }
-  saveOff (off + ".part", v.surface);
-  {
-    std::ofstream out (anchors + ".part");
+  // The anchors first: a variant counts as cached only once its mesh exists too.
+  writeFileAtomically (anchors, [&] (std::ostream& out) {
     for (int a : v.anchors)
       out << a << "\n";
-  }
-  fs::rename (off + ".part", off);
-  fs::rename (anchors + ".part", anchors);
+  });
+  saveOff (off, v.surface);
   original_vertex = v.anchors;
   return off;
 }

@@ -1,4 +1,5 @@
 #include <pcl_sgsoft/vis/line_plot.h>
+#include <pcl_sgsoft/atomic_file.h>
 
 #include <vtkAxis.h>
 #include <vtkChartLegend.h>
@@ -83,12 +84,14 @@ drawLinePlot (const std::string& path, const std::vector<PlotSeries>& series, co
   image->SetInput (view->GetRenderWindow ());
   image->ReadFrontBufferOff ();
   image->Update ();
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName (path.c_str ());
-  writer->SetInputConnection (image->GetOutputPort ());
-  writer->Write ();
-  if (writer->GetErrorCode () != 0)
-    throw std::runtime_error (path + ": cannot write the plot");
+  replaceFileAtomically (path, [&] (const std::string& temporary) {
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetFileName (temporary.c_str ());
+    writer->SetInputConnection (image->GetOutputPort ());
+    writer->Write ();
+    if (writer->GetErrorCode () != 0)
+      throw std::runtime_error (path + ": cannot write the plot");
+  });
 }
 
 void

@@ -1,4 +1,5 @@
 #include <pcl_sgsoft/vis/shape_scene.h>
+#include <pcl_sgsoft/atomic_file.h>
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -169,11 +170,6 @@ renderScenePng (const std::vector<SceneShape>& shapes, const std::vector<SceneLi
 {
   if (!haveDisplay ())
     throw std::runtime_error ("rendering " + png_path + " needs an X display: run under xvfb-run -a");
-  {
-    std::ofstream probe (png_path, std::ios::binary);
-    if (!probe)
-      throw std::runtime_error (png_path + ": cannot write the screenshot");
-  }
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering (1);
   window->SetSize (o.width, o.height);
@@ -184,10 +180,14 @@ renderScenePng (const std::vector<SceneShape>& shapes, const std::vector<SceneLi
   grab->SetInput (window);
   grab->ReadFrontBufferOff ();
   grab->Update ();
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName (png_path.c_str ());
-  writer->SetInputConnection (grab->GetOutputPort ());
-  writer->Write ();
+  replaceFileAtomically (png_path, [&] (const std::string& temporary) {
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetFileName (temporary.c_str ());
+    writer->SetInputConnection (grab->GetOutputPort ());
+    writer->Write ();
+    if (writer->GetErrorCode () != 0)
+      throw std::runtime_error (png_path + ": cannot write the screenshot");
+  });
 }
 
 void

@@ -7,6 +7,7 @@
 #include <pcl_sgsoft/mesh/surface.h>
 #include <pcl_sgsoft/mesh/surface_validation.h>
 
+#include <ostream>
 #include <string>
 
 namespace pcl {
@@ -23,18 +24,30 @@ Surface
 loadSurface (const std::string& path, const ValidationOptions& options = ValidationOptions (),
              ValidationReport* report = nullptr);
 
-/** \brief Reads a surface without validating it (for tools that inspect broken files). */
+/** \brief Reads a surface without validating it (for tools that inspect broken files).
+ * Files claiming more than \a max_vertices vertices (or four times as many faces), or more than
+ * their bytes can hold, are refused before anything is allocated. */
 Surface
-readSurfaceUnchecked (const std::string& path);
+readSurfaceUnchecked (const std::string& path, std::size_t max_vertices = kDefaultMaxVertices);
 
-/** \brief Writes an OFF file (vertices and faces). */
+/** \brief Writes an OFF file (vertices and faces), atomically (see atomic_file.h). */
 void
 saveOff (const std::string& path, const Surface& surface);
 
-/** \brief Writes an ASCII PLY file, with per-vertex colours when \a rgb has one row per vertex. */
+/** \brief Writes an ASCII PLY file, with per-vertex colours when \a rgb has one row per vertex
+ * (atomically, see atomic_file.h). */
 void
 savePly (const std::string& path, const Surface& surface,
          const Eigen::Matrix<unsigned char, Eigen::Dynamic, 3, Eigen::RowMajor>& rgb = {});
+
+/** \brief The OFF text of \a surface on a stream. */
+void
+writeOff (std::ostream& out, const Surface& surface);
+
+/** \brief The ASCII PLY text of \a surface on a stream (colours as in savePly). */
+void
+writePly (std::ostream& out, const Surface& surface,
+          const Eigen::Matrix<unsigned char, Eigen::Dynamic, 3, Eigen::RowMajor>& rgb = {});
 
 } // namespace sgsoft
 } // namespace pcl

@@ -7,11 +7,17 @@
 #include <pcl_sgsoft/mesh/surface.h>
 #include <pcl_sgsoft/mesh/surface_error.h>
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
 namespace pcl {
 namespace sgsoft {
+
+/** \brief The default cap on the vertices a surface file may claim (faces: four times as many).
+ * Larger files are refused with a clear error before anything is allocated; raise the cap with
+ * ValidationOptions::max_vertices (the apps: --max-vertices). */
+constexpr std::size_t kDefaultMaxVertices = 20000000;
 
 /** \brief What validateSurface() repairs and what it rejects.
  *
@@ -39,6 +45,7 @@ struct ValidationOptions
   bool remove_isolated_vertices = false;
   bool keep_largest_component = false;
   bool allow_components = false; ///< keep every component (keep_largest_component wins when both are set)
+  std::size_t max_vertices = kDefaultMaxVertices; ///< loadSurface() refuses files claiming more
 };
 
 /** \brief What validateSurface() found and changed. */
