@@ -19,7 +19,13 @@ using namespace pcl::sgsoft;
 SGSoftModel::ConstPtr
 loadModelOrDefault (const std::string& path)
 {
-  return SGSoftModel::load (path.empty () ? defaultModelPath () : path);
+  return SGSoftModel::load (modelPathOrDefault (path));
+}
+
+std::string
+modelPathOrDefault (const std::string& path)
+{
+  return path.empty () ? defaultModelPath () : path;
 }
 
 namespace {
@@ -43,9 +49,20 @@ Described
 describeShape (const Surface& surface, const SGSoftModel& model)
 {
   Described d;
-  d.inputs = computeShapeInputs (surface, model.config ().inputs);
-  d.shape.surface = &surface;
-  d.shape.descriptors = model.describe (d.inputs);
+  try
+  {
+    d.inputs = computeShapeInputs (surface, model.config ().inputs);
+    d.shape.surface = &surface;
+    d.shape.descriptors = model.describe (d.inputs);
+  }
+  catch (const std::exception& e)
+  {
+    // Errors from deep inside (solvers, the network) name the file they were describing.
+    const std::string what = e.what ();
+    if (what.find (surface.origin) != std::string::npos)
+      throw;
+    throw std::runtime_error (surface.origin + ": cannot be described (" + what + ")");
+  }
   d.shape.basis = std::move (d.inputs.eigenpairs);
   return d;
 }

@@ -12,6 +12,10 @@
 
 namespace sgsoft_apps {
 
+/** \a path, or the default model's path (defaultModelPath()) when \a path is empty. */
+std::string
+modelPathOrDefault (const std::string& path);
+
 /** The model at \a path, or the shipped default when \a path is empty. */
 pcl::sgsoft::SGSoftModel::ConstPtr
 loadModelOrDefault (const std::string& path);

@@ -49,7 +49,8 @@ main (int argc, char** argv)
                                    !colors_dir.empty () ? sgsoft_apps::Directions::Both
                                                                  : sgsoft_apps::Directions::Forward,
                                             sgsoft_apps::loadOptions (map_flags));
-    std::cout << "source " << source_path << ": " << m.source.numVertices () << " vertices"
+    std::cout << "model " << sgsoft_apps::modelPathOrDefault (model_path) << "\n"
+              << "source " << source_path << ": " << m.source.numVertices () << " vertices"
               << (m.source.isPointCloud () ? " (point cloud)" : "") << "\n"
               << "target " << target_path << ": " << m.target.numVertices () << " vertices"
               << (m.target.isPointCloud () ? " (point cloud)" : "") << "\n"

@@ -15,6 +15,8 @@ if(SGSOFT_SANITIZE OR SGSOFT_BUILD_FUZZERS)
   add_compile_options(${SGSOFT_SANITIZER_FLAGS})
   add_link_options(${SGSOFT_SANITIZER_FLAGS})
 endif()
+# The same flags as one string, for projects built against an instrumented install (the consumer test).
+string(REPLACE ";" " " SGSOFT_SANITIZER_FLAGS_STRING "${SGSOFT_SANITIZER_FLAGS}")
 if(SGSOFT_BUILD_FUZZERS)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "SGSOFT_BUILD_FUZZERS needs clang (configure with -DCMAKE_CXX_COMPILER=clang++)")

@@ -18,6 +18,7 @@ packages=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   xvfb xauth
   libopenmpi-dev      # VTK 9.1's CMake config needs MPI::MPI_C
+  clang libclang-rt-dev libomp-dev # the sanitizer and fuzzing build (scripts/sanitize-test.sh, scripts/fuzz.sh)
 )
 
 SUDO=""

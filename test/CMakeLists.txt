@@ -65,7 +65,8 @@ set_tests_properties(eval_rejects_unknown_method PROPERTIES WILL_FAIL TRUE)
 add_test(NAME consumer_project_builds_against_install
   COMMAND ${CMAKE_COMMAND}
     -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
-    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer_check
+    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer_check -DDATA=${CMAKE_SOURCE_DIR}/examples/data
+    "-DCONSUMER_FLAGS=${SGSOFT_SANITIZER_FLAGS_STRING}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_check.cmake)
 set_tests_properties(consumer_project_builds_against_install PROPERTIES TIMEOUT 900)
 
@@ -85,3 +86,11 @@ add_test(NAME view_screenshot_is_a_real_render
     -DBLANK=${CMAKE_CURRENT_SOURCE_DIR}/data/blank.png
     -DDATA=${CMAKE_SOURCE_DIR}/examples/data -DWORK=${CMAKE_CURRENT_BINARY_DIR}/view_check
     -P ${CMAKE_CURRENT_SOURCE_DIR}/view_check.cmake)
+
+# The readers the fuzzers drive (fuzz/), and every input they ever crashed on, replayed.
+add_library(sgsoft_fuzz_readers STATIC ${CMAKE_SOURCE_DIR}/fuzz/fuzz_readers.cpp)
+target_link_libraries(sgsoft_fuzz_readers PUBLIC pcl_sgsoft)
+add_executable(test_fuzz_regressions test_fuzz_regressions.cpp)
+target_link_libraries(test_fuzz_regressions PRIVATE sgsoft_fuzz_readers sgsoft_test_support GTest::gtest_main)
+target_compile_definitions(test_fuzz_regressions PRIVATE SGSOFT_FUZZ_REGRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/data/fuzz")
+gtest_discover_tests(test_fuzz_regressions DISCOVERY_TIMEOUT 60)

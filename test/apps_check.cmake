@@ -68,6 +68,24 @@ execute_process(COMMAND ${MATCH} ${WORK}/garbage.off ${B} RESULT_VARIABLE rc ERR
 if(NOT rc EQUAL 1 OR NOT err MATCHES "garbage.off")
   message(FATAL_ERROR "a malformed file should fail naming it, got ${rc}: ${err}")
 endif()
+# A header that lies about its counts: one line naming the file, not an allocation failure.
+file(WRITE ${WORK}/lying.off "OFF\n1000000000000 2 0\n0 0 0\n")
+execute_process(COMMAND ${MATCH} ${WORK}/lying.off ${B} RESULT_VARIABLE rc ERROR_VARIABLE err)
+string(STRIP "${err}" err_line)
+if(NOT rc EQUAL 1 OR NOT err MATCHES "lying.off: the file claims 1000000000000 vertices" OR err_line MATCHES "\n")
+  message(FATAL_ERROR "a lying header should fail in one line naming the file, got ${rc}: ${err}")
+endif()
+# A shape too small for the model: the file, and what is needed.
+file(WRITE ${WORK}/triangle.off "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
+execute_process(COMMAND ${MATCH} ${WORK}/triangle.off ${B} RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 1 OR NOT err MATCHES "triangle.off: 3 vertices .* needs at least 65")
+  message(FATAL_ERROR "a too-small shape should fail naming the file and the minimum, got ${rc}: ${err}")
+endif()
+# An output that cannot be written leaves nothing behind and says so.
+execute_process(COMMAND ${MATCH} ${A} ${B} --raw --map ${WORK}/no-such-folder/map.txt RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 1 OR NOT err MATCHES "no-such-folder/map.txt")
+  message(FATAL_ERROR "an unwritable map should fail naming it, got ${rc}: ${err}")
+endif()
 
 # Command lines: generated help, and a usage error names the option (exit 2).
 execute_process(COMMAND ${MATCH} --help RESULT_VARIABLE rc OUTPUT_VARIABLE out)

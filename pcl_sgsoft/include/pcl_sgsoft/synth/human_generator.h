@@ -44,7 +44,7 @@ struct HumanPose
   std::map<std::string, Eigen::Matrix3d> rotations;
 };
 
-/** \brief One frame of a BVH file (MakeHuman's poses/*.bvh) as a pose: each joint's rotation
+/** \brief One frame of a BVH file (such as those in MakeHuman's poses/ folder) as a pose: each joint's rotation
  * channels, composed in the file's channel order, converted from the file's z-up axes to
  * MakeHuman's y-up axes. Joints are matched to bones by name; root translation is ignored.
  * \throws std::runtime_error naming the file for a missing file, a malformed hierarchy or

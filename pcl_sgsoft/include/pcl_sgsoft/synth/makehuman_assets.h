@@ -32,7 +32,7 @@ struct Bone
 };
 
 /** \brief The body, its rig and its targets, read from a MakeHuman data folder
- * (`3dobjs/base.obj`, `rigs/default.mhskel`, `rigs/default_weights.mhw`, `targets/**`). */
+ * (`3dobjs/base.obj`, `rigs/default.mhskel`, `rigs/default_weights.mhw`, `targets/` and below). */
 class MakeHumanAssets
 {
 public:

@@ -1,0 +1,150 @@
+#include "fuzz_readers.h"
+
+#include <pcl_sgsoft/eval/benchmark_dataset.h>
+#include <pcl_sgsoft/eval/evaluation.h>
+#include <pcl_sgsoft/field/correspondence_field.h>
+#include <pcl_sgsoft/mesh/surface_io.h>
+#include <pcl_sgsoft/model/model_config.h>
+#include <pcl_sgsoft/model/sgsoft_model.h>
+#include <pcl_sgsoft/model/shape_inputs.h>
+#include <pcl_sgsoft/train/train_config.h>
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace sgsoft_fuzz {
+namespace {
+
+/** The readers take file names: each input is written to a file of this process's own. */
+std::string
+asFile (const std::uint8_t* data, std::size_t size, const std::string& extension)
+{
+  static const std::filesystem::path dir =
+      std::filesystem::temp_directory_path () / ("sgsoft-fuzz-" + std::to_string (::getpid ()));
+  std::filesystem::create_directories (dir);
+  const std::string path = (dir / ("input." + extension)).string ();
+  std::ofstream out (path, std::ios::binary | std::ios::trunc);
+  out.write (reinterpret_cast<const char*> (data), static_cast<std::streamsize> (size));
+  return path;
+}
+
+/** Loads a surface as the apps do (every component kept), with a cap that keeps each run fast. */
+void
+readSurface (const std::uint8_t* data, std::size_t size, const char* extension)
+{
+  pcl::sgsoft::ValidationOptions options;
+  options.allow_components = true;
+  options.max_vertices = 200000;
+  try
+  {
+    pcl::sgsoft::loadSurface (asFile (data, size, extension), options);
+  }
+  catch (const std::exception&)
+  {
+  }
+}
+
+void off (const std::uint8_t* d, std::size_t n) { readSurface (d, n, "off"); }
+void obj (const std::uint8_t* d, std::size_t n) { readSurface (d, n, "obj"); }
+void ply (const std::uint8_t* d, std::size_t n) { readSurface (d, n, "ply"); }
+void pcd (const std::uint8_t* d, std::size_t n) { readSurface (d, n, "pcd"); }
+
+void
+integerFiles (const std::uint8_t* d, std::size_t n)
+{
+  const std::string path = asFile (d, n, "vts");
+  try
+  {
+    pcl::sgsoft::readVts (path);
+  }
+  catch (const std::exception&)
+  {
+  }
+  try
+  {
+    pcl::sgsoft::readMap (path);
+  }
+  catch (const std::exception&)
+  {
+  }
+}
+
+void
+model (const std::uint8_t* d, std::size_t n)
+{
+  try
+  {
+    pcl::sgsoft::SGSoftModel::load (asFile (d, n, "sgsoft"));
+  }
+  catch (const std::exception&)
+  {
+  }
+}
+
+void
+jsonConfig (const std::uint8_t* d, std::size_t n)
+{
+  try
+  {
+    pcl::sgsoft::modelConfigFromJson (std::string (reinterpret_cast<const char*> (d), n));
+  }
+  catch (const std::exception&)
+  {
+  }
+  try
+  {
+    pcl::sgsoft::loadTrainConfig (asFile (d, n, "json"));
+  }
+  catch (const std::exception&)
+  {
+  }
+}
+
+void
+binaryCaches (const std::uint8_t* d, std::size_t n)
+{
+  const std::string path = asFile (d, n, "bin");
+  try
+  {
+    pcl::sgsoft::loadShapeInputs (path);
+  }
+  catch (const std::exception&)
+  {
+  }
+  try
+  {
+    pcl::sgsoft::loadCorrespondenceField (path);
+  }
+  catch (const std::exception&)
+  {
+  }
+}
+
+} // namespace
+
+const std::vector<FuzzTarget>&
+fuzzTargets ()
+{
+  static const std::vector<FuzzTarget> targets{{"off", off},
+                                               {"obj", obj},
+                                               {"ply", ply},
+                                               {"pcd", pcd},
+                                               {"integer_files", integerFiles},
+                                               {"model", model},
+                                               {"json_config", jsonConfig},
+                                               {"binary_caches", binaryCaches}};
+  return targets;
+}
+
+const FuzzTarget&
+fuzzTarget (const std::string& name)
+{
+  for (const auto& t : fuzzTargets ())
+    if (t.name == name)
+      return t;
+  throw std::invalid_argument ("no fuzz target '" + name + "'");
+}
+
+} // namespace sgsoft_fuzz
