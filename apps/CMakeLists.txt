@@ -1,9 +1,9 @@
 # Command lines (CLI11) and the helpers the apps share.
 find_package(CLI11 REQUIRED)
-add_library(sgsoft_app_support STATIC app_support.cpp cli.cpp)
+add_library(sgsoft_app_support STATIC app_support.cpp cli.cpp described_files.cpp)
 target_link_libraries(sgsoft_app_support PUBLIC pcl_sgsoft CLI11::CLI11)
 
-foreach(app sgsoft_eval sgsoft_train)
+foreach(app sgsoft_eval sgsoft_train sgsoft_describe)
   add_executable(${app} ${app}.cpp)
   target_link_libraries(${app} PRIVATE sgsoft_app_support)
   if(app STREQUAL "sgsoft_eval")

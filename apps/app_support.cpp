@@ -1,4 +1,5 @@
 #include "app_support.h"
+#include "described_files.h"
 
 #include <pcl_sgsoft/eval/benchmark_dataset.h>
 #include <pcl_sgsoft/eval/geodesic_error.h>
@@ -36,69 +37,40 @@ since (std::chrono::steady_clock::time_point t)
 }
 } // namespace
 
-namespace {
-
-/** A loaded shape's network inputs kept, so that its mirror image costs one more forward pass only. */
-struct Described
+MatchedShapes
+matchFiles (const std::string& source_path, const std::string& target_path, const LazyModel& model,
+            const DenseMapOptions& options, Directions directions, const ValidationOptions& load_options,
+            bool accept_descriptor_files)
 {
-  ShapeInputs inputs;
-  DescribedShape shape;
-};
-
-Described
-describeShape (const Surface& surface, const SGSoftModel& model)
-{
-  Described d;
-  try
-  {
-    d.inputs = computeShapeInputs (surface, model.config ().inputs);
-    d.shape.surface = &surface;
-    d.shape.descriptors = model.describe (d.inputs);
-  }
-  catch (const std::exception& e)
-  {
-    // Errors from deep inside (solvers, the network) name the file they were describing.
-    const std::string what = e.what ();
-    if (what.find (surface.origin) != std::string::npos)
-      throw;
-    throw std::runtime_error (surface.origin + ": cannot be described (" + what + ")");
-  }
-  d.shape.basis = std::move (d.inputs.eigenpairs);
-  return d;
+  const DescribedFile source = describeFile (source_path, model, load_options, accept_descriptor_files);
+  const DescribedFile target = describeFile (target_path, model, load_options, accept_descriptor_files);
+  return matchDescribed (source, target, model, options, directions);
 }
-
-MirroredDescriptors
-mirroredDescriptors (const Described& d, const SGSoftModel& model)
-{
-  return [&d, &model] {
-    ShapeInputs mirrored = d.inputs;
-    mirrorShapeInputs (model.config ().inputs, mirrored);
-    return model.describe (mirrored);
-  };
-}
-
-} // namespace
 
 MatchedShapes
-matchFiles (const std::string& source_path, const std::string& target_path, const SGSoftModel& model,
-            const DenseMapOptions& options, Directions directions, const ValidationOptions& load_options)
+matchDescribed (const DescribedFile& source, const DescribedFile& target, const LazyModel& model,
+                const DenseMapOptions& options, Directions directions)
 {
+  checkSameModel (source, target, model);
+  if (options.left_right && (source.from_descriptor_file || target.from_descriptor_file))
+    throw std::runtime_error ("--left-right needs the shapes themselves, not descriptor files");
+  for (const DescribedFile* d : {&source, &target})
+    if (options.refine && d->shape.basis.values.size () == 0)
+      throw std::runtime_error (d->path + ": has no Laplacian basis (written with --no-basis): match it with --raw");
   MatchedShapes m;
-  auto t = std::chrono::steady_clock::now ();
-  ValidationReport source_report, target_report;
-  m.source = loadSurface (source_path, load_options, &source_report);
-  m.target = loadSurface (target_path, load_options, &target_report);
-  m.source_file_vertices = source_report.input_vertices;
-  for (const auto& note : source_report.notes)
-    m.notes.push_back (source_path + ": " + note);
-  for (const auto& note : target_report.notes)
-    m.notes.push_back (target_path + ": " + note);
-  m.seconds_load = since (t);
-  t = std::chrono::steady_clock::now ();
-  const Described source = describeShape (m.source, model), target = describeShape (m.target, model);
-  m.seconds_describe = since (t);
+  if (source.surface)
+    m.source = *source.surface;
+  if (target.surface)
+    m.target = *target.surface;
+  m.source_file_index = source.file_index;
+  m.target_file_index = target.file_index;
+  m.source_file_vertices = source.file_vertices;
+  m.notes = source.notes;
+  m.notes.insert (m.notes.end (), target.notes.begin (), target.notes.end ());
+  m.seconds_load = source.seconds_load + target.seconds_load;
+  m.seconds_describe = source.seconds_describe + target.seconds_describe;
   // One direction's map, its times added to the split.
-  auto mapOf = [&] (const Described& from, const Described& to) {
+  auto mapOf = [&] (const DescribedFile& from, const DescribedFile& to) {
     DenseMap map = denseMap (from.shape, to.shape, options, mirroredDescriptors (from, model));
     m.seconds_match += map.seconds_search;
     m.seconds_refine += map.seconds_refine;
@@ -120,6 +92,22 @@ matchFiles (const std::string& source_path, const std::string& target_path, cons
   if (directions != Directions::Forward)
     m.target_to_source = mapOf (target, source).source_to_target;
   return m;
+}
+
+std::vector<int>
+mapInFileNumbering (const MatchedShapes& m)
+{
+  // Lines follow the source file's vertices and name target file vertices; a vertex that a
+  // removal rule (--largest-component) dropped gets -1.
+  std::vector<int> map (static_cast<std::size_t> (std::max<int> (m.source_file_vertices, static_cast<int> (m.source_to_target.size ()))), -1);
+  for (std::size_t i = 0; i < m.source_to_target.size (); ++i)
+  {
+    const auto file_vertex = static_cast<std::size_t> (m.source_file_index[i]);
+    if (file_vertex >= map.size ())
+      map.resize (file_vertex + 1, -1);
+    map[file_vertex] = m.target_file_index[static_cast<std::size_t> (m.source_to_target[i])];
+  }
+  return map;
 }
 
 std::vector<double>

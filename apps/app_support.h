@@ -2,6 +2,8 @@
 // under Xvfb for headless screenshots (command lines: cli.h).
 #pragma once
 
+#include "described_files.h"
+
 #include <pcl_sgsoft/mesh/surface.h>
 #include <pcl_sgsoft/mesh/surface_validation.h>
 #include <pcl_sgsoft/model/sgsoft_model.h>
@@ -32,6 +34,7 @@ struct MatchedShapes
   double seconds_load = 0, seconds_describe = 0, seconds_match = 0, seconds_refine = 0, seconds_decision = 0;
   std::vector<std::string> notes; // what loading repaired or decided, "FILE: note" each
   int source_file_vertices = 0;   // the source file's vertex count (removal rules may drop some)
+  std::vector<int> source_file_index, target_file_index; // the file's vertex of each described row
 };
 
 /** Which maps an app needs (each refined direction costs its own ZoomOut). */
@@ -42,13 +45,25 @@ enum class Directions
   Both
 };
 
-/** Loads both files (meshes or point clouds), one network pass each, exact cosine matching, then
- * what \a options ask for (refinement and the left-right decision), in the \a directions asked
- * for; a map not asked for is left empty. */
+/** Loads both files (meshes or point clouds; descriptor files too when
+ * \a accept_descriptor_files), one network pass per shape file, exact cosine matching, then what
+ * \a options ask for (refinement and the left-right decision), in the \a directions asked for; a
+ * map not asked for is left empty. The surfaces of descriptor files are left empty. */
 MatchedShapes
-matchFiles (const std::string& source_path, const std::string& target_path, const pcl::sgsoft::SGSoftModel& model,
+matchFiles (const std::string& source_path, const std::string& target_path, const LazyModel& model,
             const pcl::sgsoft::DenseMapOptions& options, Directions directions,
-            const pcl::sgsoft::ValidationOptions& load_options = pcl::sgsoft::ValidationOptions ());
+            const pcl::sgsoft::ValidationOptions& load_options = pcl::sgsoft::ValidationOptions (),
+            bool accept_descriptor_files = false);
+
+/** matchFiles() for shapes already described (the --pairs mode describes each shape once). */
+MatchedShapes
+matchDescribed (const DescribedFile& source, const DescribedFile& target, const LazyModel& model,
+                const pcl::sgsoft::DenseMapOptions& options, Directions directions);
+
+/** The forward map with one line per source file vertex naming target file vertices (-1 for a
+ * vertex a removal rule dropped). */
+std::vector<int>
+mapInFileNumbering (const MatchedShapes& m);
 
 /** Mean geodesic error (x1, in units of sqrt(target area)) and the per-line errors of a map
  * under ground-truth files (.vts, 1-based, line k of one corresponds to line k of the other). */

@@ -51,6 +51,12 @@ addMapOptions (CLI::App& app, MapFlags& flags)
                 "Test-time left-right decision: also map the mirror image and a region-by-region "
                 "combination, keep the one that keeps orientation best (one more network pass)")
       ->group (group);
+  addLoadOptions (app, flags);
+}
+
+void
+addLoadOptions (CLI::App& app, MapFlags& flags)
+{
   app.add_flag ("--largest-component", flags.largest_component,
                 "Keep only the largest connected component of each shape (by default several are matched as "
                 "a whole: the largest is described, the other vertices take their nearest vertex's descriptor)")

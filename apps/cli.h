@@ -34,6 +34,10 @@ struct MapFlags
 void
 addMapOptions (CLI::App& app, MapFlags& flags);
 
+/** Adds only the loading options of MapFlags (--largest-component, --max-vertices). */
+void
+addLoadOptions (CLI::App& app, MapFlags& flags);
+
 /** The dense-map options \a flags ask for. */
 pcl::sgsoft::DenseMapOptions
 mapOptions (const MapFlags& flags);

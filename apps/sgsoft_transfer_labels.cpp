@@ -35,8 +35,8 @@ main (int argc, char** argv)
   sgsoft_apps::addMapOptions (app, map_flags);
   return sgsoft_apps::runApp (app, argc, argv, [&] {
     const auto raw = readIntegerFile (labels_path, "labels");
-    const auto model = sgsoft_apps::loadModelOrDefault (model_path);
-    const auto m = sgsoft_apps::matchFiles (source_path, target_path, *model, sgsoft_apps::mapOptions (map_flags),
+    const sgsoft_apps::LazyModel model (model_path);
+    const auto m = sgsoft_apps::matchFiles (source_path, target_path, model, sgsoft_apps::mapOptions (map_flags),
                                    sgsoft_apps::Directions::Backward, sgsoft_apps::loadOptions (map_flags));
     if (static_cast<int> (raw.size ()) != m.source.numVertices ())
       throw std::runtime_error (labels_path + ": " + std::to_string (raw.size ()) + " labels for a source with " +

@@ -132,7 +132,7 @@ main (int argc, char** argv)
     if (!map_path.empty ())
       m = shapesWithMapFile (source_path, target_path, map_path);
     else
-      m = sgsoft_apps::matchFiles (source_path, target_path, *sgsoft_apps::loadModelOrDefault (model_path),
+      m = sgsoft_apps::matchFiles (source_path, target_path, sgsoft_apps::LazyModel (model_path),
                                    sgsoft_apps::mapOptions (map_flags),
                                    sgsoft_apps::Directions::Both, sgsoft_apps::loadOptions (map_flags));
 

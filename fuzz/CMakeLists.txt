@@ -1,6 +1,6 @@
 # libFuzzer targets, one per reader (SGSOFT_BUILD_FUZZERS=ON, clang): fuzz_off, fuzz_obj, ...
 # scripts/fuzz.sh builds them, makes the seed corpora and runs them all.
-set(SGSOFT_FUZZ_TARGETS off obj ply pcd integer_files model json_config binary_caches)
+set(SGSOFT_FUZZ_TARGETS off obj ply pcd integer_files model json_config binary_caches descriptor_file)
 foreach(target ${SGSOFT_FUZZ_TARGETS})
   add_executable(fuzz_${target} fuzz_target.cpp)
   target_compile_definitions(fuzz_${target} PRIVATE SGSOFT_FUZZ_TARGET="${target}")

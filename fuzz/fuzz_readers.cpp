@@ -4,6 +4,7 @@
 #include <pcl_sgsoft/eval/evaluation.h>
 #include <pcl_sgsoft/field/correspondence_field.h>
 #include <pcl_sgsoft/mesh/surface_io.h>
+#include <pcl_sgsoft/model/descriptor_file.h>
 #include <pcl_sgsoft/model/model_config.h>
 #include <pcl_sgsoft/model/sgsoft_model.h>
 #include <pcl_sgsoft/model/shape_inputs.h>
@@ -122,6 +123,18 @@ binaryCaches (const std::uint8_t* d, std::size_t n)
   }
 }
 
+void
+descriptorFile (const std::uint8_t* d, std::size_t n)
+{
+  try
+  {
+    pcl::sgsoft::loadDescriptorFile (asFile (d, n, "sgdesc"));
+  }
+  catch (const std::exception&)
+  {
+  }
+}
+
 } // namespace
 
 const std::vector<FuzzTarget>&
@@ -134,7 +147,8 @@ fuzzTargets ()
                                                {"integer_files", integerFiles},
                                                {"model", model},
                                                {"json_config", jsonConfig},
-                                               {"binary_caches", binaryCaches}};
+                                               {"binary_caches", binaryCaches},
+                                               {"descriptor_file", descriptorFile}};
   return targets;
 }
 

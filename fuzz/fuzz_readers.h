@@ -20,7 +20,8 @@ struct FuzzTarget
   void (*run) (const std::uint8_t* data, std::size_t size);
 };
 
-/** Every target: off, obj, ply, pcd, integer_files, model, json_config, binary_caches. */
+/** Every target: off, obj, ply, pcd, integer_files, model, json_config, binary_caches,
+ * descriptor_file. */
 const std::vector<FuzzTarget>&
 fuzzTargets ();
 

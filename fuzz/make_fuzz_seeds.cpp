@@ -2,7 +2,9 @@
 // by the library and by PCL, one folder per target (DIR/off, DIR/ply, ...).
 #include "../test/support/test_shapes.h"
 
+#include <pcl_sgsoft/descriptors/laplacian.h>
 #include <pcl_sgsoft/field/correspondence_field.h>
+#include <pcl_sgsoft/model/descriptor_file.h>
 #include <pcl_sgsoft/mesh/pcl_conversions.h>
 #include <pcl_sgsoft/mesh/surface_io.h>
 #include <pcl_sgsoft/model/sgsoft_model.h>
@@ -73,6 +75,18 @@ dataSeeds (const fs::path& dir, const fs::path& configs, const Surface& shape)
   field.weights.setIdentity ();
   field.neighbourhood_size = {1, 1, 1, 1};
   saveCorrespondenceField ((dir / "binary_caches" / "field.bin").string (), field);
+  DescriptorFile described;
+  described.model = "0123456789abcdef";
+  described.shape = "sphere.off";
+  described.file_vertices = shape.numVertices ();
+  described.descriptors = DescriptorMatrix::Random (shape.numVertices (), 8);
+  for (int i = 0; i < shape.numVertices (); ++i)
+    described.original_index.push_back (i);
+  described.basis = smallestEigenpairs (surfaceLaplacian (shape), 6);
+  fs::create_directories (dir / "descriptor_file");
+  saveDescriptorFile ((dir / "descriptor_file" / "sphere.sgdesc").string (), described);
+  described.basis = Eigenpairs ();
+  saveDescriptorFile ((dir / "descriptor_file" / "no-basis.sgdesc").string (), described);
 }
 
 } // namespace

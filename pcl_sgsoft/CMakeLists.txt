@@ -28,6 +28,7 @@ add_library(pcl_sgsoft SHARED
   src/descriptors/orientation_descriptors.cpp
   src/model/shape_inputs.cpp
   src/model/model_config.cpp
+  src/model/descriptor_file.cpp
   src/model/sgsoft_network.cpp
   src/model/sgsoft_model.cpp
   src/model/threading.cpp
@@ -57,6 +58,7 @@ add_library(pcl_sgsoft SHARED
   src/synth/human_template.cpp
 )
 add_library(pcl_sgsoft::pcl_sgsoft ALIAS pcl_sgsoft)
+sgsoft_cgal_sources(src/mesh/cgal_conversions.cpp src/synth/augmentation.cpp src/geodesics/heat_method.cpp)
 
 target_include_directories(pcl_sgsoft PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs every libFuzzer target (fuzz/) for SECONDS each, two at a time on a 2-core machine.
-#   scripts/fuzz.sh [SECONDS] [TARGET...]      (default: 600 s, all eight targets)
+#   scripts/fuzz.sh [SECONDS] [TARGET...]      (default: 600 s, all nine targets)
 # Builds the clang ASan + UBSan tree build-asan/ if needed (SGSOFT_FUZZ_BUILD overrides), seeds
 # each corpus with small valid files (make_fuzz_seeds), the shipped example shapes and the saved
 # regression inputs (test/data/fuzz/), and prints executions, corpus size and findings per
@@ -12,13 +12,14 @@ seconds=${1:-600}
 shift || true
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
-  targets=(off obj ply pcd integer_files model json_config binary_caches)
+  targets=(off obj ply pcd integer_files model json_config binary_caches descriptor_file)
 fi
 build=${SGSOFT_FUZZ_BUILD:-build-asan}
 if [ ! -f "$build/CMakeCache.txt" ]; then
   CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS=-gline-tables-only \
     -DSGSOFT_SANITIZE=ON -DSGSOFT_BUILD_FUZZERS=ON -DSGSOFT_BUILD_BENCHMARKS=OFF -DSGSOFT_BUILD_EXAMPLES=OFF
 fi
+cmake "$build" > /dev/null # picks up new targets before they are named below
 cmake --build "$build" -j2 --target make_fuzz_seeds $(printf 'fuzz_%s ' "${targets[@]}")
 
 work=$build/fuzz-runs

@@ -12,6 +12,7 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
   CC=clang CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS=-gline-tables-only \
     -DSGSOFT_SANITIZE=ON -DSGSOFT_BUILD_FUZZERS=ON -DSGSOFT_BUILD_BENCHMARKS=OFF -DSGSOFT_BUILD_EXAMPLES=OFF
 fi
+cmake "$build" > /dev/null
 cmake --build "$build" -j2
 export ASAN_OPTIONS=detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1

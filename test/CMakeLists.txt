@@ -3,6 +3,7 @@ include(GoogleTest)
 
 # Shapes and datasets generated for tests; the benchmark meshes are never used here.
 add_library(sgsoft_test_support STATIC support/test_shapes.cpp support/tiny_benchmark.cpp)
+sgsoft_cgal_sources(support/test_shapes.cpp test_geodesics.cpp)
 target_link_libraries(sgsoft_test_support PUBLIC pcl_sgsoft CGAL::CGAL)
 
 set(SGSOFT_TESTS
@@ -74,6 +75,7 @@ set_tests_properties(consumer_project_builds_against_install PROPERTIES TIMEOUT 
 add_test(NAME apps_match_and_transfer_labels
   COMMAND ${CMAKE_COMMAND}
     -DMATCH=$<TARGET_FILE:sgsoft_match> -DTRANSFER=$<TARGET_FILE:sgsoft_transfer_labels>
+    -DDESCRIBE=$<TARGET_FILE:sgsoft_describe> -DZERO_SHOT=${CMAKE_SOURCE_DIR}/models/zero_shot.sgsoft
     -DDATA=${CMAKE_SOURCE_DIR}/examples/data -DWORK=${CMAKE_CURRENT_BINARY_DIR}/apps_check
     -P ${CMAKE_CURRENT_SOURCE_DIR}/apps_check.cmake)
 

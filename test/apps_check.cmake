@@ -138,3 +138,32 @@ list(GET largest_lines -1 last)
 if(rc OR NOT n EQUAL nv2 OR NOT last STREQUAL "-1")
   message(FATAL_ERROR "--largest-component should keep one line per file vertex, -1 for the dropped ones: ${rc}, ${n} lines, last ${last}")
 endif()
+
+# Descriptor files: a shape described once matches as the shape does, without the network, and
+# descriptors of another model are refused.
+execute_process(COMMAND ${DESCRIBE} ${A} -o ${WORK}/a.sgdesc RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+execute_process(COMMAND ${DESCRIBE} ${B} -o ${WORK}/b.sgdesc RESULT_VARIABLE rc2 ERROR_VARIABLE err2)
+if(rc OR rc2 OR NOT out MATCHES "descriptors: .*a.sgdesc")
+  message(FATAL_ERROR "sgsoft_describe failed: ${out}${err}${err2}")
+endif()
+execute_process(COMMAND ${MATCH} ${A} ${B} --map ${WORK}/shapes.map RESULT_VARIABLE rc)
+execute_process(COMMAND ${MATCH} ${WORK}/a.sgdesc ${WORK}/b.sgdesc --map ${WORK}/descriptors.map RESULT_VARIABLE rc2
+                OUTPUT_VARIABLE out)
+file(READ ${WORK}/shapes.map from_shapes)
+file(READ ${WORK}/descriptors.map from_descriptors)
+if(rc OR rc2 OR NOT from_shapes STREQUAL from_descriptors)
+  message(FATAL_ERROR "matching descriptor files should give the map of the shapes: ${rc} ${rc2} ${out}")
+endif()
+execute_process(COMMAND ${MATCH} ${WORK}/a.sgdesc ${WORK}/b.sgdesc --model ${ZERO_SHOT} RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 1 OR NOT err MATCHES "a.sgdesc: described by model")
+  message(FATAL_ERROR "descriptors of another model should be refused, got ${rc}: ${err}")
+endif()
+
+# --pairs: several pairs, each shape described once, the same maps as one pair at a time.
+file(WRITE ${WORK}/pairs.tsv "# source target map\n${A} ${B} ${WORK}/p1.map\n${B} ${A} ${WORK}/p2.map\n${A} ${WORK}/b.sgdesc ${WORK}/p3.map\n")
+execute_process(COMMAND ${MATCH} --pairs ${WORK}/pairs.tsv RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+file(READ ${WORK}/p1.map p1)
+file(READ ${WORK}/p3.map p3)
+if(rc OR NOT out MATCHES "3 pairs, 3 shapes described" OR NOT p1 STREQUAL from_shapes OR NOT p3 STREQUAL from_shapes)
+  message(FATAL_ERROR "--pairs should match every pair as single runs do: ${rc} ${out}${err}")
+endif()

@@ -8,6 +8,7 @@
 #include <pcl_sgsoft/eval/sgsoft_method.h>
 #include <pcl_sgsoft/field/correspondence_field.h>
 #include <pcl_sgsoft/mesh/surface_io.h>
+#include <pcl_sgsoft/model/descriptor_file.h>
 #include <pcl_sgsoft/model/model_config.h>
 #include <pcl_sgsoft/model/sgsoft_model.h>
 #include <pcl_sgsoft/model/shape_inputs.h>
@@ -68,6 +69,26 @@ binary (std::initializer_list<std::int64_t> words, const std::string& magic)
   for (auto w : words)
     s.append (reinterpret_cast<const char*> (&w), sizeof w);
   return s;
+}
+
+/** A valid descriptor file's bytes, cut short (\a truncate) or with one byte changed. */
+std::string
+damagedDescriptorFile (bool truncate)
+{
+  DescriptorFile d;
+  d.model = "0123456789abcdef";
+  d.shape = "shape.off";
+  d.file_vertices = 3;
+  d.descriptors = DescriptorMatrix::Ones (3, 4);
+  d.original_index = {0, 1, 2};
+  const std::string path = sgsoft_test::freshDirectory ("bad_input_descriptor_source") + "/valid.sgdesc";
+  saveDescriptorFile (path, d);
+  std::ifstream in (path, std::ios::binary);
+  std::string bytes ((std::istreambuf_iterator<char> (in)), std::istreambuf_iterator<char> ());
+  if (truncate)
+    return bytes.substr (0, bytes.size () - 20);
+  bytes[bytes.size () - 30] ^= 0x40;
+  return bytes;
 }
 
 std::string
@@ -144,6 +165,12 @@ catalogue ()
        [] (const std::string& p) { loadTrainConfig (p); }},
       {"FieldTruncated", "field.bin", binary ({4, 4}, "SGFIELD1") + "abc", "truncated or corrupt",
        [] (const std::string& p) { loadCorrespondenceField (p); }},
+      {"DescriptorFileTruncated", "short.sgdesc", damagedDescriptorFile (true), "truncated or corrupt",
+       [] (const std::string& p) { loadDescriptorFile (p); }},
+      {"DescriptorFileOneByteChanged", "flipped.sgdesc", damagedDescriptorFile (false), "checksum",
+       [] (const std::string& p) { loadDescriptorFile (p); }},
+      {"DescriptorFileNotOne", "other.sgdesc", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n",
+       "not a pcl_sgsoft descriptor file", [] (const std::string& p) { loadDescriptorFile (p); }},
       {"ShapeInputsMatrixLargerThanFile", "inputs.bin", binary ({1000000, 1000}, "SGINPUT1"), "larger than the file",
        [] (const std::string& p) { loadShapeInputs (p); }},
   };

@@ -1,5 +1,7 @@
 #include "sgsoft_model_impl.h"
 #include <pcl_sgsoft/atomic_file.h>
+
+#include "../binary_io.h"
 #include "threading.h"
 
 #include <filesystem>
@@ -215,6 +217,21 @@ SGSoftModel::load (const std::string& path)
   return model;
 }
 
+std::string
+SGSoftModel::identity () const
+{
+  std::uint64_t h = fnv1a (modelConfigToJson (impl_->config));
+  for (const auto& item : tensorsOf (impl_->network))
+  {
+    h = fnv1a (item.key (), h);
+    const auto t = item.value ().contiguous ().to (torch::kCPU);
+    h = fnv1a (static_cast<const char*> (t.data_ptr ()), static_cast<std::size_t> (t.numel () * t.element_size ()), h);
+  }
+  char hex[17];
+  std::snprintf (hex, sizeof hex, "%016llx", static_cast<unsigned long long> (h));
+  return hex;
+}
+
 DescriptorMatrix
 SGSoftModel::describe (const ShapeInputs& inputs) const
 {
@@ -232,11 +249,16 @@ SGSoftModel::describe (const ShapeInputs& inputs) const
                                                                inputs.centre_directions.means.cols ()))
     throw ModelError ("the model reads the centre directions as the others see them and the shape inputs have no "
                       "seen_means for their " + std::to_string (g) + " centres");
+  // A NaN never leaves describe(): non-finite inputs or outputs are an error instead.
+  if (!inputs.features.allFinite ())
+    throw ModelError ("shape inputs are not all finite (a degenerate surface?)");
   torch::NoGradGuard no_grad;
   const auto out = impl_->network->forward (toTensors (inputs));
   const auto d = out.descriptors.contiguous ();
   DescriptorMatrix result (d.size (0), d.size (1));
   std::memcpy (result.data (), d.data_ptr<float> (), sizeof (float) * static_cast<std::size_t> (d.numel ()));
+  if (!result.allFinite ())
+    throw ModelError ("the network gave non-finite descriptors for these inputs");
   return result;
 }
 

@@ -81,6 +81,12 @@ public:
   DescriptorMatrix
   describe (const Surface& surface) const;
 
+  /** \brief A fingerprint of the configuration, parameters and input standardisation (16 hex
+   * digits): two models describe alike exactly when their identities agree. Descriptor files
+   * record it, so that descriptors of different models are never matched. */
+  std::string
+  identity () const;
+
   /** \brief Number of trainable parameters. */
   long
   parameterCount () const;

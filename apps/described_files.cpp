@@ -1,0 +1,154 @@
+#include "described_files.h"
+
+#include <pcl_sgsoft/eval/sgsoft_method.h>
+#include <pcl_sgsoft/mesh/surface_io.h>
+
+#include <chrono>
+#include <filesystem>
+#include <numeric>
+#include <stdexcept>
+
+namespace sgsoft_apps {
+
+using namespace pcl::sgsoft;
+
+namespace {
+
+double
+since (std::chrono::steady_clock::time_point t)
+{
+  return std::chrono::duration<double> (std::chrono::steady_clock::now () - t).count ();
+}
+
+DescribedFile
+readDescriptorFile (const std::string& path)
+{
+  DescribedFile d;
+  d.path = path;
+  d.from_descriptor_file = true;
+  const auto t = std::chrono::steady_clock::now ();
+  DescriptorFile f = loadDescriptorFile (path);
+  d.shape.descriptors = std::move (f.descriptors);
+  d.shape.basis = std::move (f.basis);
+  d.file_index = std::move (f.original_index);
+  d.file_vertices = f.file_vertices;
+  d.model_identity = f.model;
+  d.seconds_load = since (t);
+  return d;
+}
+
+/** Network inputs and descriptors; errors from deep inside name the file. */
+void
+describeSurface (DescribedFile& d, const SGSoftModel& model)
+{
+  try
+  {
+    d.inputs = computeShapeInputs (*d.surface, model.config ().inputs);
+    d.shape.descriptors = model.describe (d.inputs);
+  }
+  catch (const std::exception& e)
+  {
+    const std::string what = e.what ();
+    if (what.find (d.path) != std::string::npos)
+      throw;
+    throw std::runtime_error (d.path + ": cannot be described (" + what + ")");
+  }
+  d.shape.basis = std::move (d.inputs.eigenpairs);
+  d.inputs.eigenpairs = Eigenpairs ();
+}
+
+} // namespace
+
+LazyModel::LazyModel (std::string path) : path_ (std::move (path)) {}
+
+LazyModel::LazyModel (SGSoftModel::ConstPtr model) : model_ (std::move (model)) {}
+
+const SGSoftModel&
+LazyModel::get () const
+{
+  if (!model_)
+    model_ = SGSoftModel::load (path ());
+  return *model_;
+}
+
+std::string
+LazyModel::path () const
+{
+  return path_.empty () ? defaultModelPath () : path_;
+}
+
+bool
+LazyModel::named () const
+{
+  return !path_.empty ();
+}
+
+DescribedFile
+describeFile (const std::string& path, const LazyModel& model, const ValidationOptions& load_options,
+              bool accept_descriptor_files)
+{
+  if (accept_descriptor_files && isDescriptorFile (path))
+    return readDescriptorFile (path);
+  DescribedFile d;
+  d.path = path;
+  auto t = std::chrono::steady_clock::now ();
+  ValidationReport report;
+  d.surface = std::make_shared<Surface> (loadSurface (path, load_options, &report));
+  for (const auto& note : report.notes)
+    d.notes.push_back (path + ": " + note);
+  d.file_vertices = report.input_vertices;
+  d.file_index = d.surface->original_index;
+  if (d.file_index.empty ())
+  {
+    d.file_index.resize (static_cast<std::size_t> (d.surface->numVertices ()));
+    std::iota (d.file_index.begin (), d.file_index.end (), 0);
+  }
+  d.seconds_load = since (t);
+  t = std::chrono::steady_clock::now ();
+  describeSurface (d, model.get ());
+  d.shape.surface = d.surface.get ();
+  d.model_identity = model.get ().identity ();
+  d.seconds_describe = since (t);
+  return d;
+}
+
+DescriptorFile
+toDescriptorFile (const DescribedFile& d, const LazyModel& model, bool with_basis)
+{
+  DescriptorFile f;
+  f.model = d.model_identity;
+  f.model_file = std::filesystem::path (model.path ()).filename ().string ();
+  f.shape = d.path;
+  f.shape_hash = d.from_descriptor_file ? 0 : fileHash (d.path);
+  f.file_vertices = d.file_vertices;
+  f.descriptors = d.shape.descriptors;
+  f.original_index = d.file_index;
+  if (with_basis)
+    f.basis = d.shape.basis;
+  return f;
+}
+
+void
+checkSameModel (const DescribedFile& a, const DescribedFile& b, const LazyModel& model)
+{
+  if (a.model_identity != b.model_identity)
+    throw std::runtime_error (b.path + ": described by model " + b.model_identity + ", but " + a.path + " by model " +
+                              a.model_identity + " (describe both with the same model)");
+  if (model.named () && a.from_descriptor_file && a.model_identity != model.get ().identity ())
+    throw std::runtime_error (a.path + ": described by model " + a.model_identity + ", not by " + model.path () + " (" +
+                              model.get ().identity () + ")");
+}
+
+MirroredDescriptors
+mirroredDescriptors (const DescribedFile& d, const LazyModel& model)
+{
+  if (d.from_descriptor_file)
+    return {};
+  return [&d, &model] {
+    ShapeInputs mirrored = d.inputs;
+    mirrorShapeInputs (model.get ().config ().inputs, mirrored);
+    return model.get ().describe (mirrored);
+  };
+}
+
+} // namespace sgsoft_apps

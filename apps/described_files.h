@@ -1,0 +1,83 @@
+// Shapes as the matching apps take them: shape files (loaded, then described by the model) or
+// descriptor files (sgsoft_describe's output, matched without the network).
+#pragma once
+
+#include <pcl_sgsoft/mesh/surface_validation.h>
+#include <pcl_sgsoft/model/descriptor_file.h>
+#include <pcl_sgsoft/model/sgsoft_model.h>
+#include <pcl_sgsoft/model/shape_inputs.h>
+#include <pcl_sgsoft/registration/dense_map.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace sgsoft_apps {
+
+/** The model a run uses, loaded on first use: a run on descriptor files alone never loads it. */
+class LazyModel
+{
+public:
+  /** \a path: a model file, or empty for the shipped default. */
+  explicit LazyModel (std::string path);
+  /** An already loaded model. */
+  explicit LazyModel (pcl::sgsoft::SGSoftModel::ConstPtr model);
+
+  const pcl::sgsoft::SGSoftModel&
+  get () const;
+
+  /** The model file (the default's path when none was named). */
+  std::string
+  path () const;
+
+  /** True when a model was named (--model) rather than left to the default. */
+  bool
+  named () const;
+
+private:
+  std::string path_;
+  mutable pcl::sgsoft::SGSoftModel::ConstPtr model_;
+};
+
+/** A shape file or a descriptor file, described. */
+struct DescribedFile
+{
+  std::string path;
+  bool from_descriptor_file = false;
+  std::shared_ptr<pcl::sgsoft::Surface> surface; ///< the loaded shape (null for descriptor files)
+  pcl::sgsoft::ShapeInputs inputs;              ///< network inputs (shape files), for the mirror image
+  pcl::sgsoft::DescribedShape shape;            ///< descriptors, basis, surface
+  std::vector<int> file_index;                  ///< the file's vertex of each described row
+  int file_vertices = 0;                        ///< vertices in the shape file
+  std::string model_identity;                   ///< SGSoftModel::identity() of the describing model
+  std::vector<std::string> notes;               ///< what loading repaired or decided, "FILE: note"
+  double seconds_load = 0, seconds_describe = 0;
+
+  int
+  rows () const
+  {
+    return static_cast<int> (shape.descriptors.rows ());
+  }
+};
+
+/** Loads and describes \a path. Descriptor files (.sgdesc) are read as they are when
+ * \a accept_descriptor_files; shape files are validated with \a load_options and described by
+ * \a model (errors name the file). */
+DescribedFile
+describeFile (const std::string& path, const LazyModel& model, const pcl::sgsoft::ValidationOptions& load_options,
+              bool accept_descriptor_files = true);
+
+/** The descriptor-file record of a described shape file (with its basis when \a with_basis). */
+pcl::sgsoft::DescriptorFile
+toDescriptorFile (const DescribedFile& d, const LazyModel& model, bool with_basis = true);
+
+/** Refuses to match descriptors of different models: \a a and \a b against each other and, when
+ * a model was named or a shape file was described, against that model. */
+void
+checkSameModel (const DescribedFile& a, const DescribedFile& b, const LazyModel& model);
+
+/** The mirror image's descriptors, for the left-right decision (shape files only). */
+pcl::sgsoft::MirroredDescriptors
+mirroredDescriptors (const DescribedFile& d, const LazyModel& model);
+
+} // namespace sgsoft_apps

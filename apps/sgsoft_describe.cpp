@@ -1,0 +1,74 @@
+// sgsoft_describe SHAPE -o SHAPE.sgdesc [--model FILE] [--no-basis] [--pcd OUT.pcd]   (--help lists them)
+// Describes a shape once: its descriptors (and the Laplacian basis that refinement needs) in a
+// descriptor file that sgsoft_match takes in place of the shape, without running the network.
+// The file records the model's identity and the shape's vertex numbering: descriptors of another
+// model are refused when matched. --pcd also writes the descriptors as a PCL point cloud of
+// pcl::SGSoftSignature64 (64-dimensional models only).
+#include "cli.h"
+#include "described_files.h"
+
+#include <pcl_sgsoft/atomic_file.h>
+#include <pcl_sgsoft/point_types.h>
+
+#include <pcl/console/print.h>
+#include <pcl/io/pcd_io.h>
+
+#include <filesystem>
+#include <iostream>
+
+using namespace pcl::sgsoft;
+
+namespace {
+
+void
+writeSignaturePcd (const std::string& path, const DescriptorMatrix& descriptors)
+{
+  constexpr int dim = pcl::SGSoftSignature64::descriptorSize ();
+  if (descriptors.cols () != dim)
+    throw std::runtime_error (path + ": --pcd needs " + std::to_string (dim) + "-dimensional descriptors, the model gives " +
+                              std::to_string (descriptors.cols ()));
+  pcl::PointCloud<pcl::SGSoftSignature64> cloud;
+  cloud.resize (static_cast<std::size_t> (descriptors.rows ()));
+  for (Eigen::Index i = 0; i < descriptors.rows (); ++i)
+    std::copy (descriptors.row (i).data (), descriptors.row (i).data () + dim, cloud[static_cast<std::size_t> (i)].descriptor);
+  replaceFileAtomically (path, [&] (const std::string& temporary) {
+    if (pcl::io::savePCDFileBinary (temporary, cloud) < 0)
+      throw std::runtime_error (path + ": cannot write the PCD file");
+  });
+}
+
+} // namespace
+
+int
+main (int argc, char** argv)
+{
+  pcl::console::setVerbosityLevel (pcl::console::L_ERROR);
+  CLI::App app{"Describes a shape once: a descriptor file that sgsoft_match takes in place of the shape.",
+               "sgsoft_describe"};
+  std::string shape_path, out_path, model_path, pcd_path;
+  bool no_basis = false;
+  sgsoft_apps::MapFlags load_flags;
+  app.add_option ("SHAPE", shape_path, "Shape to describe (OFF, OBJ, PLY, PCD)")->required ();
+  app.add_option ("-o,--out", out_path, "Descriptor file to write (.sgdesc)")->required ();
+  app.add_option ("--model", model_path, "Model file (default: the shipped default model)");
+  app.add_flag ("--no-basis", no_basis, "Leave out the Laplacian basis (smaller; the file then matches only with --raw)");
+  app.add_option ("--pcd", pcd_path, "Also write the descriptors as a PCD cloud of pcl::SGSoftSignature64");
+  sgsoft_apps::addLoadOptions (app, load_flags);
+  return sgsoft_apps::runApp (app, argc, argv, [&] {
+    if (!isDescriptorFile (out_path))
+      throw std::runtime_error (out_path + ": descriptor files end in " + std::string (kDescriptorFileExtension));
+    const sgsoft_apps::LazyModel model (model_path);
+    const auto described = sgsoft_apps::describeFile (shape_path, model, sgsoft_apps::loadOptions (load_flags), false);
+    for (const auto& note : described.notes)
+      std::cout << "note: " << note << "\n";
+    saveDescriptorFile (out_path, sgsoft_apps::toDescriptorFile (described, model, !no_basis));
+    std::cout << "descriptors: " << out_path << " (" << described.rows () << " vertices, "
+              << described.shape.descriptors.cols () << " dimensions, model " << described.model_identity << ", "
+              << described.seconds_load + described.seconds_describe << " s)\n";
+    if (!pcd_path.empty ())
+    {
+      writeSignaturePcd (pcd_path, described.shape.descriptors);
+      std::cout << "pcd: " << pcd_path << "\n";
+    }
+  });
+}

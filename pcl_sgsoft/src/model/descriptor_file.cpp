@@ -1,0 +1,166 @@
+#include <pcl_sgsoft/atomic_file.h>
+#include <pcl_sgsoft/model/descriptor_file.h>
+
+#include "../binary_io.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace pcl {
+namespace sgsoft {
+namespace {
+
+constexpr char kMagic[8] = {'S', 'G', 'D', 'E', 'S', 'C', '0', '1'};
+constexpr int kVersion = 1;
+
+template <typename T>
+void
+put (std::string& out, const T* data, std::size_t count)
+{
+  out.append (reinterpret_cast<const char*> (data), count * sizeof (T));
+}
+
+template <typename T>
+void
+take (const std::string& in, std::size_t& at, T* data, std::size_t count)
+{
+  std::memcpy (data, in.data () + at, count * sizeof (T));
+  at += count * sizeof (T);
+}
+
+std::string
+headerOf (const DescriptorFile& d)
+{
+  const nlohmann::json j{{"format", "sgsoft-descriptors"},
+                         {"version", kVersion},
+                         {"model", d.model},
+                         {"model_file", d.model_file},
+                         {"shape", d.shape},
+                         {"shape_hash", d.shape_hash},
+                         {"vertices", d.descriptors.rows ()},
+                         {"file_vertices", d.file_vertices},
+                         {"dim", d.descriptors.cols ()},
+                         {"basis", d.basis.values.size ()}};
+  return j.dump ();
+}
+
+std::string
+readAll (const std::string& path)
+{
+  std::ifstream in (path, std::ios::binary);
+  if (!in)
+    throw std::runtime_error (path + ": cannot open descriptor file");
+  std::ostringstream s;
+  s << in.rdbuf ();
+  return s.str ();
+}
+
+/** The header's fields into \a d; returns N, D, K after checking they fit the \a body bytes. */
+void
+readHeader (const std::string& path, const nlohmann::json& j, std::size_t body, DescriptorFile& d, std::int64_t& n,
+            std::int64_t& dim, std::int64_t& k)
+{
+  if (j.value ("format", "") != "sgsoft-descriptors")
+    throw std::runtime_error (path + ": not a pcl_sgsoft descriptor file");
+  if (j.value ("version", -1) != kVersion)
+    throw std::runtime_error (path + ": descriptor file version " + std::to_string (j.value ("version", -1)) +
+                              ", this library reads version " + std::to_string (kVersion) + " (describe the shape again)");
+  d.model = j.at ("model").get<std::string> ();
+  d.model_file = j.value ("model_file", "");
+  d.shape = j.value ("shape", "");
+  d.shape_hash = j.value ("shape_hash", std::uint64_t{0});
+  d.file_vertices = j.value ("file_vertices", 0);
+  n = j.at ("vertices").get<std::int64_t> ();
+  dim = j.at ("dim").get<std::int64_t> ();
+  k = j.at ("basis").get<std::int64_t> ();
+  const bool plausible = n > 0 && n < (1ll << 31) && dim > 0 && dim <= 4096 && k >= 0 && k <= 4096;
+  const auto un = static_cast<std::uint64_t> (n), ud = static_cast<std::uint64_t> (dim), uk = static_cast<std::uint64_t> (k);
+  const std::uint64_t expected = un * ud * 4 + un * 4 + uk * 8 + un * uk * 8 + (k > 0 ? un * 8 : 0);
+  if (!plausible || expected != body)
+    throw std::runtime_error (path + ": truncated or corrupt descriptor file (its size does not follow from its header)");
+}
+
+} // namespace
+
+bool
+isDescriptorFile (const std::string& path)
+{
+  const std::string ext = kDescriptorFileExtension;
+  return path.size () > ext.size () && path.compare (path.size () - ext.size (), ext.size (), ext) == 0;
+}
+
+std::uint64_t
+fileHash (const std::string& path)
+{
+  return fnv1a (readAll (path));
+}
+
+void
+saveDescriptorFile (const std::string& path, const DescriptorFile& d)
+{
+  const auto n = static_cast<std::size_t> (d.descriptors.rows ());
+  const auto k = d.basis.values.size ();
+  if (d.original_index.size () != n ||
+      (k > 0 && (static_cast<std::size_t> (d.basis.vectors.rows ()) != n || d.basis.vectors.cols () != k ||
+                 static_cast<std::size_t> (d.basis.mass.size ()) != n)))
+    throw std::invalid_argument (path + ": descriptors, vertex numbering and basis disagree in size");
+  const std::string header = headerOf (d);
+  std::string bytes (kMagic, 8);
+  const std::uint64_t header_size = header.size ();
+  put (bytes, &header_size, 1);
+  bytes += header;
+  const DescriptorMatrix rows = d.descriptors; // row-major already (DescriptorMatrix)
+  put (bytes, rows.data (), static_cast<std::size_t> (rows.size ()));
+  put (bytes, d.original_index.data (), n);
+  put (bytes, d.basis.values.data (), static_cast<std::size_t> (d.basis.values.size ()));
+  put (bytes, d.basis.vectors.data (), static_cast<std::size_t> (d.basis.vectors.size ()));
+  if (d.basis.values.size () > 0)
+    put (bytes, d.basis.mass.data (), static_cast<std::size_t> (d.basis.mass.size ()));
+  const std::uint64_t checksum = fnv1a (bytes);
+  put (bytes, &checksum, 1);
+  writeFileAtomically (path, [&] (std::ostream& out) { out.write (bytes.data (), static_cast<std::streamsize> (bytes.size ())); },
+                       true);
+}
+
+DescriptorFile
+loadDescriptorFile (const std::string& path)
+{
+  const std::string bytes = readAll (path);
+  std::uint64_t header_size = 0, checksum = 0;
+  if (bytes.size () < 24 || bytes.compare (0, 8, kMagic, 8) != 0)
+    throw std::runtime_error (path + ": not a pcl_sgsoft descriptor file");
+  std::memcpy (&header_size, bytes.data () + 8, 8);
+  std::memcpy (&checksum, bytes.data () + bytes.size () - 8, 8);
+  if (header_size > bytes.size () - 24 || fnv1a (bytes.data (), bytes.size () - 8) != checksum)
+    throw std::runtime_error (path + ": truncated or corrupt descriptor file (checksum mismatch)");
+  DescriptorFile d;
+  std::int64_t n = 0, dim = 0, k = 0;
+  try
+  {
+    const auto j = nlohmann::json::parse (bytes.substr (16, header_size));
+    readHeader (path, j, bytes.size () - 24 - header_size, d, n, dim, k);
+  }
+  catch (const nlohmann::json::exception& e)
+  {
+    throw std::runtime_error (path + ": corrupt descriptor file header (" + e.what () + ")");
+  }
+  std::size_t at = 16 + header_size;
+  d.descriptors.resize (n, dim);
+  take (bytes, at, d.descriptors.data (), static_cast<std::size_t> (n * dim));
+  d.original_index.resize (static_cast<std::size_t> (n));
+  take (bytes, at, d.original_index.data (), static_cast<std::size_t> (n));
+  d.basis.values.resize (k);
+  take (bytes, at, d.basis.values.data (), static_cast<std::size_t> (k));
+  d.basis.vectors.resize (k > 0 ? n : 0, k);
+  take (bytes, at, d.basis.vectors.data (), static_cast<std::size_t> (k > 0 ? n * k : 0));
+  d.basis.mass.resize (k > 0 ? n : 0);
+  take (bytes, at, d.basis.mass.data (), static_cast<std::size_t> (k > 0 ? n : 0));
+  return d;
+}
+
+} // namespace sgsoft
+} // namespace pcl
