@@ -17,6 +17,7 @@
 #include "app_support.h"
 #include "cli.h"
 
+#include <pcl_sgsoft/atomic_file.h>
 #include <pcl_sgsoft/mesh/surface_io.h>
 #include <pcl_sgsoft/synth/augmentation.h>
 #include <pcl_sgsoft/synth/human_generator.h>
@@ -31,6 +32,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <random>
 
 namespace fs = std::filesystem;
 using namespace pcl::sgsoft;
@@ -68,6 +70,129 @@ buildTrainingSet (const std::string& config_path, const std::string& cache)
             << ": " << bytes / 1e6 << " MB, " << seconds << " s (network inputs cached in " << cache_dir << ")\n";
 }
 
+
+/** What the --out mode is asked for. */
+struct BodyOptions
+{
+  std::string out, grid, makehuman, bvh;
+  int count = 16, columns = 8;
+  unsigned long long seed = 1;
+  bool rest = false, vts = false;
+  double remesh = 0;
+};
+
+/** The generated bodies, for the ground truth and the grid picture. */
+struct GeneratedBodies
+{
+  std::vector<SceneShape> scene;
+  std::vector<std::vector<int>> first_vertex_of_anchor; ///< per body: template vertex -> its first vertex (-1)
+  std::vector<std::string> stems;
+};
+
+/** One body's files: OFF, JSON parameters, and with remeshing its anchors and part labels. */
+void
+writeBody (const fs::path& base, const AnchoredSurface& body, const HumanShape& shape, const HumanPose& pose,
+           bool remeshed, const std::vector<int>& body_parts)
+{
+  saveOff (base.string () + ".off", body.surface);
+  writeFileAtomically (base.string () + ".json", [&] (std::ostream& out) { out << describe (shape, pose).dump (1) << "\n"; });
+  if (!remeshed)
+    return;
+  writeFileAtomically (base.string () + ".anchors", [&] (std::ostream& out) {
+    for (int a : body.anchors)
+      out << a << "\n";
+  });
+  writeFileAtomically (base.string () + ".labels", [&] (std::ostream& out) {
+    for (int a : body.anchors)
+      out << body_parts[static_cast<std::size_t> (a)] << "\n";
+  });
+}
+
+/** FAUST-style ground truth: line k of every body's .vts names the vertex of the k-th template
+ * vertex that anchors a vertex of every body. */
+void
+writeCommonGroundTruth (const GeneratedBodies& bodies, int template_vertices)
+{
+  std::vector<int> common;
+  for (int t = 0; t < template_vertices; ++t)
+  {
+    bool everywhere = true;
+    for (const auto& f : bodies.first_vertex_of_anchor)
+      everywhere = everywhere && f[static_cast<std::size_t> (t)] >= 0;
+    if (everywhere)
+      common.push_back (t);
+  }
+  for (std::size_t b = 0; b < bodies.stems.size (); ++b)
+    writeFileAtomically (bodies.stems[b] + ".vts", [&] (std::ostream& gt) {
+      for (int t : common)
+        gt << bodies.first_vertex_of_anchor[b][static_cast<std::size_t> (t)] + 1 << "\n";
+    });
+  std::cout << "ground truth: " << common.size () << " common points in each .vts\n";
+}
+
+/** Records a generated body for the ground truth and (with --grid) the picture. */
+void
+recordBody (GeneratedBodies& bodies, const std::string& stem, const AnchoredSurface& body, int template_vertices,
+            const VertexColours* template_colours)
+{
+  bodies.stems.push_back (stem);
+  bodies.first_vertex_of_anchor.emplace_back (static_cast<std::size_t> (template_vertices), -1);
+  for (int i = body.surface.numVertices () - 1; i >= 0; --i)
+    bodies.first_vertex_of_anchor.back ()[static_cast<std::size_t> (body.anchors[static_cast<std::size_t> (i)])] = i;
+  if (!template_colours)
+    return;
+  SceneShape s;
+  s.surface = body.surface;
+  s.colours.resize (body.surface.numVertices (), 3);
+  for (int i = 0; i < body.surface.numVertices (); ++i)
+    s.colours.row (i) = template_colours->row (body.anchors[static_cast<std::size_t> (i)]);
+  bodies.scene.push_back (std::move (s));
+}
+
+void
+generateBodies (const BodyOptions& o)
+{
+  fs::create_directories (o.out);
+  const auto start = std::chrono::steady_clock::now ();
+  auto assets = std::make_shared<const MakeHumanAssets> (o.makehuman);
+  const HumanGenerator generator (assets);
+  const Surface template_rest = generator.generate (HumanShape ());
+  const VertexColours template_colours = coordinateColours (template_rest);
+  const std::vector<int> body_parts = skinningPartLabels (*assets);
+  GeneratedBodies bodies;
+  std::mt19937_64 rng (o.seed);
+  for (int k = 0; k < o.count; ++k)
+  {
+    const HumanShape shape = HumanGenerator::randomShape (rng);
+    const HumanPose pose = !o.bvh.empty () ? readBvhPose (o.bvh) : o.rest ? HumanPose () : HumanGenerator::randomPose (rng);
+    AnchoredSurface body = anchorToItself (generator.generate (shape, pose));
+    if (o.remesh > 0)
+      body = remeshIsotropic (body, o.remesh * std::uniform_real_distribution<double> (0.9, 1.1) (rng));
+    char stem[64];
+    std::snprintf (stem, sizeof stem, "human_%04d", k);
+    const fs::path base = fs::path (o.out) / stem;
+    writeBody (base, body, shape, pose, o.remesh > 0, body_parts);
+    recordBody (bodies, base.string (), body, template_rest.numVertices (), o.grid.empty () ? nullptr : &template_colours);
+    std::cerr << "\r[" << (k + 1) << "/" << o.count << "] " << stem << ".off (" << body.surface.numVertices ()
+              << " vertices)" << std::flush;
+  }
+  const double seconds = std::chrono::duration<double> (std::chrono::steady_clock::now () - start).count ();
+  std::cerr << "\n";
+  std::cout << "generated " << o.count << " bodies in " << seconds << " s (" << o.count / seconds
+            << " bodies/s, including loading the assets)\n";
+  if (o.vts)
+    writeCommonGroundTruth (bodies, template_rest.numVertices ());
+  if (!o.grid.empty ())
+  {
+    layoutGrid (bodies.scene, o.columns);
+    SceneOptions scene;
+    scene.width = 220 * std::min (o.columns, o.count);
+    scene.height = 380 * ((o.count + o.columns - 1) / o.columns);
+    renderScenePng (bodies.scene, {}, scene, o.grid);
+    std::cout << "grid: " << o.grid << "\n";
+  }
+}
+
 } // namespace
 
 int
@@ -76,33 +201,28 @@ main (int argc, char** argv)
   CLI::App app{"Generates random MakeHuman bodies (shape and pose), optionally remeshed with each vertex's template "
                "anchor, ground truth and body-part labels; or builds the synthetic training set a configuration names.",
                "sgsoft_synth"};
-  std::string out, grid, makehuman = SGSOFT_DEFAULT_MAKEHUMAN_DIR, bvh, training_set, cache;
-  int count = 16, columns = 8;
-  unsigned long long seed = 1;
-  bool rest = false, vts = false;
-  double remesh = 0;
-  auto* out_option = app.add_option ("--out", out, "Write DIR/human_NNNN.off and .json (and .anchors, .labels, .vts)");
-  app.add_option ("--makehuman", makehuman, "MakeHuman data folder")->capture_default_str ();
-  app.add_option ("--count", count, "Bodies")->capture_default_str ()->check (CLI::PositiveNumber);
-  app.add_option ("--seed", seed, "Random seed")->capture_default_str ();
-  app.add_flag ("--rest", rest, "Rest pose instead of random poses");
-  app.add_option ("--remesh", remesh, "Isotropic remeshing edge length, in units of sqrt(area) (x a random 0.9-1.1)");
-  app.add_option ("--grid", grid, "Render all bodies into one PNG (needs a display: xvfb-run -a)");
-  app.add_option ("--columns", columns, "Columns of the grid")->capture_default_str ();
-  app.add_flag ("--vts", vts, "With --remesh: FAUST-style ground truth over the template vertices every body keeps");
-  app.add_option ("--bvh", bvh, "Pose every body with the first frame of this BVH file");
+  BodyOptions o;
+  o.makehuman = SGSOFT_DEFAULT_MAKEHUMAN_DIR;
+  std::string training_set, cache;
+  auto* out_option = app.add_option ("--out", o.out, "Write DIR/human_NNNN.off and .json (and .anchors, .labels, .vts)");
+  app.add_option ("--makehuman", o.makehuman, "MakeHuman data folder")->capture_default_str ();
+  app.add_option ("--count", o.count, "Bodies")->capture_default_str ()->check (CLI::PositiveNumber);
+  app.add_option ("--seed", o.seed, "Random seed")->capture_default_str ();
+  app.add_flag ("--rest", o.rest, "Rest pose instead of random poses");
+  app.add_option ("--remesh", o.remesh, "Isotropic remeshing edge length, in units of sqrt(area) (x a random 0.9-1.1)");
+  app.add_option ("--grid", o.grid, "Render all bodies into one PNG (needs a display: xvfb-run -a)");
+  app.add_option ("--columns", o.columns, "Columns of the grid")->capture_default_str ()->check (CLI::PositiveNumber);
+  app.add_flag ("--vts", o.vts, "With --remesh: FAUST-style ground truth over the template vertices every body keeps");
+  app.add_option ("--bvh", o.bvh, "Pose every body with the first frame of this BVH file");
   auto* set_option = app.add_option ("--training-set", training_set,
                                      "Build (or complete) the synthetic training set of this configuration")
                          ->excludes (out_option);
   app.add_option ("--cache", cache, "With --training-set: cache folder for the network inputs")->needs (set_option);
   return sgsoft_apps::runApp (app, argc, argv, [&] {
     if (!training_set.empty ())
-    {
-      buildTrainingSet (training_set, cache);
-      return;
-    }
-    if (out.empty ())
+      return buildTrainingSet (training_set, cache);
+    if (o.out.empty ())
       throw std::invalid_argument ("--out DIR or --training-set CONFIG.json is needed");
-
+    generateBodies (o);
   });
 }
