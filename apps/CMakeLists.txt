@@ -29,3 +29,9 @@ foreach(app sgsoft_synth)
                                             SGSOFT_DEFAULT_CACHE_DIR="${SGSOFT_DEFAULT_CACHE_DIR}")
   install(TARGETS ${app} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endforeach()
+
+# The batch job: MPI (Debian's OpenMPI, already found for VTK) shares the shapes out under mpirun.
+find_package(MPI REQUIRED COMPONENTS C)
+add_executable(sgsoft_batch sgsoft_batch.cpp batch_job.cpp work_queue.cpp)
+target_link_libraries(sgsoft_batch PRIVATE sgsoft_app_support MPI::MPI_C)
+install(TARGETS sgsoft_batch RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,11 +1,14 @@
 #include "blas_threads.h"
 
+#include <pcl_sgsoft/threads.h>
+
 #include <Eigen/Core>
 
 #include <dlfcn.h>
 #include <sched.h>
 
 #include <algorithm>
+#include <atomic>
 #include <thread>
 
 namespace pcl {
@@ -58,13 +61,32 @@ ScopedSearchThreads::~ScopedSearchThreads ()
   Eigen::setNbThreads (eigen_threads_);
 }
 
+namespace {
+std::atomic<int> thread_cap{0};
+} // namespace
+
 int
 availableCores ()
 {
+  int cores = static_cast<int> (std::max (1u, std::thread::hardware_concurrency ()));
   cpu_set_t set;
   if (sched_getaffinity (0, sizeof set, &set) == 0)
-    return std::max (1, CPU_COUNT (&set));
-  return std::max (1u, std::thread::hardware_concurrency ());
+    cores = std::max (1, CPU_COUNT (&set));
+  const int cap = thread_cap.load ();
+  return cap > 0 ? std::min (cap, cores) : cores;
+}
+
+void
+setThreadLimit (int threads)
+{
+  thread_cap.store (std::max (0, threads));
+  Eigen::setNbThreads (availableCores ());
+}
+
+int
+threadLimit ()
+{
+  return availableCores ();
 }
 
 } // namespace sgsoft

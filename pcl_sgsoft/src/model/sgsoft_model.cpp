@@ -3,6 +3,7 @@
 
 #include "../binary_io.h"
 #include "threading.h"
+#include "../blas_threads.h"
 
 #include <filesystem>
 #include <fstream>
@@ -61,7 +62,7 @@ SGSoftModel::SGSoftModel (const ModelConfig& config, std::uint64_t seed)
 {
   torch::manual_seed (seed);
   static const bool threads_set = [] {
-    configureThreads (2);
+    configureThreads (availableCores ());
     return true;
   }();
   (void) threads_set;
