@@ -101,3 +101,11 @@ gtest_discover_tests(test_fuzz_regressions DISCOVERY_TIMEOUT 60)
 add_test(NAME synth_writes_bodies
   COMMAND ${CMAKE_COMMAND} -DSYNTH=$<TARGET_FILE:sgsoft_synth> -DMAKEHUMAN=${SGSOFT_DEFAULT_MAKEHUMAN_DIR}
     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/synth_check -P ${CMAKE_CURRENT_SOURCE_DIR}/synth_check.cmake)
+
+# sgsoft_batch: one process, two MPI ranks, killed and resumed, shards.
+add_test(NAME batch_mpi_resume_and_shards
+  COMMAND ${CMAKE_COMMAND} -DBATCH=$<TARGET_FILE:sgsoft_batch> -DSYNTH=$<TARGET_FILE:sgsoft_synth>
+    -DMAKEHUMAN=${SGSOFT_DEFAULT_MAKEHUMAN_DIR} -DTEMPLATE=${CMAKE_SOURCE_DIR}/examples/data/human_a.off
+    -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/batch_check
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/batch_check.cmake)
+set_tests_properties(batch_mpi_resume_and_shards PROPERTIES TIMEOUT 900)
