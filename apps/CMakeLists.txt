@@ -35,3 +35,9 @@ find_package(MPI REQUIRED COMPONENTS C)
 add_executable(sgsoft_batch sgsoft_batch.cpp batch_job.cpp work_queue.cpp)
 target_link_libraries(sgsoft_batch PRIVATE sgsoft_app_support MPI::MPI_C)
 install(TARGETS sgsoft_batch RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The repository index: FAISS (Debian's libfaiss-dev).
+find_package(faiss REQUIRED)
+add_executable(sgsoft_index sgsoft_index.cpp repository_index.cpp)
+target_link_libraries(sgsoft_index PRIVATE sgsoft_app_support faiss nlohmann_json::nlohmann_json)
+install(TARGETS sgsoft_index RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -24,10 +24,12 @@ if(SGSOFT_BUILD_FUZZERS)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
-# Translation units that include CGAL: its headers are left out of UBSan (see the ignorelist).
+# Translation units that include CGAL leave out UBSan's bool check: CGAL 5.5's
+# Eigen_sparse_matrix::swap (used by the heat method) swaps a bool member its constructor leaves
+# uninitialised ("load of value 190, which is not a valid value for type bool", in std::swap).
 set(SGSOFT_CGAL_UBSAN_FLAGS "")
-if((SGSOFT_SANITIZE OR SGSOFT_BUILD_FUZZERS) AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-  set(SGSOFT_CGAL_UBSAN_FLAGS "-fsanitize-ignorelist=${CMAKE_SOURCE_DIR}/test/sanitizer/ubsan_ignorelist.txt")
+if(SGSOFT_SANITIZE OR SGSOFT_BUILD_FUZZERS)
+  set(SGSOFT_CGAL_UBSAN_FLAGS -fno-sanitize=bool)
 endif()
 function(sgsoft_cgal_sources)
   if(SGSOFT_CGAL_UBSAN_FLAGS)

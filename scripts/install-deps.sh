@@ -15,6 +15,7 @@ packages=(
   libflann-dev libboost-all-dev
   nlohmann-json3-dev  # reports and model configuration
   libcli11-dev        # the apps' command lines
+  libfaiss-dev        # sgsoft_index: nearest descriptors across a repository
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   xvfb xauth
   libopenmpi-dev      # VTK 9.1's CMake config needs MPI::MPI_C

@@ -106,6 +106,6 @@ add_test(NAME synth_writes_bodies
 add_test(NAME batch_mpi_resume_and_shards
   COMMAND ${CMAKE_COMMAND} -DBATCH=$<TARGET_FILE:sgsoft_batch> -DSYNTH=$<TARGET_FILE:sgsoft_synth>
     -DMAKEHUMAN=${SGSOFT_DEFAULT_MAKEHUMAN_DIR} -DTEMPLATE=${CMAKE_SOURCE_DIR}/examples/data/human_a.off
-    -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/batch_check
+    -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DINDEX=$<TARGET_FILE:sgsoft_index> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/batch_check
     -P ${CMAKE_CURRENT_SOURCE_DIR}/batch_check.cmake)
 set_tests_properties(batch_mpi_resume_and_shards PROPERTIES TIMEOUT 900)

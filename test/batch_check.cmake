@@ -52,3 +52,24 @@ message(STATUS "resumed: ${out}")
 execute_process(COMMAND ${BATCH} ${ARGS} --out ${WORK}/shards --shard 0/2 OUTPUT_QUIET ERROR_QUIET)
 execute_process(COMMAND ${BATCH} ${ARGS} --out ${WORK}/shards --shard 1/2 OUTPUT_QUIET ERROR_QUIET)
 expect_same_outputs(${WORK}/shards "two shards")
+
+# The repository index over the batch's descriptors: a vertex of an indexed shape finds itself,
+# and its template vertex is its line of the stored map.
+execute_process(COMMAND ${INDEX} build ${WORK}/one -o ${WORK}/repo.index RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc OR NOT out MATCHES "exact, [0-9]+ descriptors of 4 shapes")
+  message(FATAL_ERROR "sgsoft_index build: ${rc} ${out}${err}")
+endif()
+execute_process(COMMAND ${INDEX} query ${WORK}/repo.index ${WORK}/one/descriptors/human_0002.sgdesc --vertices 7,300
+                        --template-coordinates RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+file(STRINGS ${WORK}/one/maps/human_0002.map map)
+list(GET map 7 template7)
+list(GET map 300 template300)
+if(rc OR NOT out MATCHES "\n7\t${template7}\thuman_0002\t7\t" OR NOT out MATCHES "\n300\t${template300}\thuman_0002\t300\t")
+  message(FATAL_ERROR "an indexed vertex should find itself and its template vertex: ${rc} ${out}${err}")
+endif()
+execute_process(COMMAND ${INDEX} build ${WORK}/one -o ${WORK}/repo-ivf.index --kind ivf --nlist 8 --nprobe 8 OUTPUT_QUIET)
+execute_process(COMMAND ${INDEX} evaluate ${WORK}/repo-ivf.index ${WORK}/one/descriptors/human_0001.sgdesc
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc OR NOT out MATCHES "ivf nprobe 8: recall@1 1,")
+  message(FATAL_ERROR "an IVF index searching all its cells should agree with exact search: ${rc} ${out}${err}")
+endif()
