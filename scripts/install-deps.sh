@@ -18,6 +18,7 @@ packages=(
   libfaiss-dev        # sgsoft_index: nearest descriptors across a repository
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   xvfb xauth
+  time                # /usr/bin/time: peak memory in the benchmark scripts
   libopenmpi-dev      # VTK 9.1's CMake config needs MPI::MPI_C
   clang libclang-rt-dev libomp-dev # the sanitizer and fuzzing build (scripts/sanitize-test.sh, scripts/fuzz.sh)
 )
