@@ -141,7 +141,11 @@ endif()
 
 # Descriptor files: a shape described once matches as the shape does, without the network, and
 # descriptors of another model are refused.
-execute_process(COMMAND ${DESCRIBE} ${A} -o ${WORK}/a.sgdesc RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+execute_process(COMMAND ${DESCRIBE} ${A} -o ${WORK}/a.sgdesc --pcd ${WORK}/a.pcd RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+file(STRINGS ${WORK}/a.pcd pcd_header LIMIT_COUNT 10)
+if(NOT pcd_header MATCHES "FIELDS sgsoft64" OR NOT pcd_header MATCHES "COUNT 64")
+  message(FATAL_ERROR "--pcd should write a cloud of pcl::SGSoftSignature64: ${pcd_header}")
+endif()
 execute_process(COMMAND ${DESCRIBE} ${B} -o ${WORK}/b.sgdesc RESULT_VARIABLE rc2 ERROR_VARIABLE err2)
 if(rc OR rc2 OR NOT out MATCHES "descriptors: .*a.sgdesc")
   message(FATAL_ERROR "sgsoft_describe failed: ${out}${err}${err2}")
