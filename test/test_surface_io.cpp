@@ -99,7 +99,7 @@ TEST (SurfaceIoErrors, MissingEmptyAndUnknownFiles)
   EXPECT_NE (errorOf (writeText (dir + "/empty.off", "")).find ("empty file"), std::string::npos);
   EXPECT_NE (errorOf (writeText (dir + "/x.stl", "solid")).find ("unknown surface format"), std::string::npos);
   EXPECT_NE (errorOf (writeText (dir + "/bad.off", "PLY\n")).find ("not an OFF file"), std::string::npos);
-  EXPECT_NE (errorOf (writeText (dir + "/short.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n")).find ("file ends after 2 of 3 vertices"),
+  EXPECT_NE (errorOf (writeText (dir + "/short.off", "OFF\n3 1 0\n0.000 0.000 0.000\n1.000 0.000 0.000\n")).find ("file ends after 2 of 3 vertices"),
              std::string::npos);
   const std::string zero = errorOf (writeText (dir + "/zero.off", "OFF\n0 0 0\n"));
   EXPECT_NE (zero.find ("empty surface"), std::string::npos);
