@@ -3,6 +3,7 @@
 add_library(pcl_sgsoft SHARED
   src/mesh/surface_io.cpp
   src/mesh/header_checks.cpp
+  src/mesh/raw_readers.cpp
   src/mesh/surface_validation.cpp
   src/mesh/surface_properties.cpp
   src/mesh/pcl_conversions.cpp

@@ -135,6 +135,14 @@ catalogue ()
        "no 'z' property", load},
       {"PlyUnknownFormat", "format.ply", "ply\nformat binary_middle_endian 1.0\nend_header\n", "is not ascii", load},
       {"PlyUnknownPropertyType", "type.ply", kPlyHead + "1\nproperty quad x\nend_header\n", "unknown type", load},
+      {"PlyFaceWithTooManyCorners", "corners.ply",
+       kPlyHead + "1" + kPlyXyz + "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n"
+                  "5000000 0 0 0\n",
+       "PLY list of", load},
+      {"PlyBinaryDataEndsEarly", "short.ply",
+       "ply\nformat binary_little_endian 1.0\nelement vertex 1" + kPlyXyz +
+           "element face 1\nproperty list uchar int vertex_indices\nend_header\n" + std::string (12, '\0') + "\x03",
+       "ends early", load},
       {"PcdNoZField", "noz.pcd", "FIELDS x y\nSIZE 4 4\nTYPE F F\nWIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA ascii\n0 0\n",
        "no 'z' field", load},
       {"PcdWidthHeightNotPoints", "wh.pcd", kPcdHead + "WIDTH 2\nHEIGHT 2\nPOINTS 3\nDATA ascii\n", "is not its POINTS",
@@ -144,6 +152,8 @@ catalogue ()
       {"PcdCompressedSizesLie", "lz.pcd",
        kPcdHead + "WIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA binary_compressed\n" + binary ({1ll << 40}, ""),
        "compressed data sizes", load},
+      {"PcdAsciiDataEndsEarly", "short.pcd", kPcdHead + "WIDTH 3\nHEIGHT 1\nPOINTS 3\nDATA ascii\n0.000 0.000 0.000\n1.000 1.000 1.000\n",
+       "PCD data ends after 2 of 3 points", load},
       {"PcdNoDataLine", "nodata.pcd", kPcdHead + "WIDTH 1\nHEIGHT 1\n", "no DATA line", load},
       {"InconsistentOrientation", "orient.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 3 2\n",
        "inconsistently oriented", load},

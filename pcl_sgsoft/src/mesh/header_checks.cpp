@@ -14,9 +14,7 @@
 namespace pcl {
 namespace sgsoft {
 namespace detail {
-namespace {
 
-/** Bytes of a PLY or PCD scalar type name (0 when the name is unknown). */
 int
 plyTypeBytes (const std::string& type)
 {
@@ -28,13 +26,8 @@ plyTypeBytes (const std::string& type)
   return it == sizes.end () ? 0 : it->second;
 }
 
-struct PlyElement
-{
-  std::string name;
-  std::uint64_t count = 0;
-  double min_bytes = 0; ///< the fewest bytes one element can take in the file's format
-  std::vector<std::string> properties;
-};
+namespace {
+
 
 std::uint64_t
 parseCount (const std::string& path, const std::string& token, const std::string& what)
@@ -49,32 +42,33 @@ parseCount (const std::string& path, const std::string& token, const std::string
 void
 addPlyProperty (const std::string& path, std::istringstream& line, bool ascii, PlyElement& e)
 {
-  std::string type, name;
+  PlyProperty p;
+  std::string type;
   line >> type;
   if (type == "list")
   {
-    std::string count_type, item_type;
-    line >> count_type >> item_type >> name;
-    if (plyTypeBytes (count_type) == 0 || plyTypeBytes (item_type) == 0)
-      throw SurfaceError (path + ": PLY list property '" + name + "' has an unknown type");
-    e.min_bytes += ascii ? 2 : plyTypeBytes (count_type);
+    line >> p.count_type >> p.type >> p.name;
+    if (plyTypeBytes (p.count_type) == 0 || plyTypeBytes (p.type) == 0)
+      throw SurfaceError (path + ": PLY list property '" + p.name + "' has an unknown type");
+    e.min_bytes += ascii ? 2 : plyTypeBytes (p.count_type);
   }
   else
   {
-    line >> name;
+    p.type = type;
+    line >> p.name;
     if (plyTypeBytes (type) == 0)
-      throw SurfaceError (path + ": PLY property '" + name + "' has unknown type '" + type + "'");
+      throw SurfaceError (path + ": PLY property '" + p.name + "' has unknown type '" + type + "'");
     e.min_bytes += ascii ? 2 : plyTypeBytes (type);
   }
-  e.properties.push_back (name);
+  e.properties.push_back (p);
 }
 
 /** The PLY header's elements; \a header_bytes receives the header's length. */
 std::vector<PlyElement>
-readPlyElements (const std::string& path, std::uint64_t& header_bytes)
+readPlyElements (const std::string& path, std::uint64_t& header_bytes, std::string& format)
 {
   std::ifstream in (path, std::ios::binary);
-  std::string line, format;
+  std::string line;
   if (!std::getline (in, line) || line.compare (0, 3, "ply") != 0)
     throw SurfaceError (path + ": not a PLY file (no 'ply' on the first line)");
   std::vector<PlyElement> elements;
@@ -217,17 +211,20 @@ checkClaimedCounts (const std::string& path, std::uint64_t vertices, std::uint64
                         " bytes of data can hold (truncated or corrupt file)");
 }
 
-void
+PlyHeader
 checkPlyHeader (const std::string& path, std::size_t max_vertices)
 {
-  std::uint64_t header_bytes = 0;
-  const auto elements = readPlyElements (path, header_bytes);
+  PlyHeader header;
+  header.elements = readPlyElements (path, header.header_bytes, header.format);
+  const auto& elements = header.elements;
+  const auto header_bytes = header.header_bytes;
   const auto available = fileSizeOrThrow (path) - std::min (header_bytes, fileSizeOrThrow (path));
   const auto vertex = std::find_if (elements.begin (), elements.end (), [] (const PlyElement& e) { return e.name == "vertex"; });
   if (vertex == elements.end ())
     throw SurfaceError (path + ": PLY file has no vertex element");
   for (const char* axis : {"x", "y", "z"})
-    if (std::find (vertex->properties.begin (), vertex->properties.end (), axis) == vertex->properties.end ())
+    if (std::none_of (vertex->properties.begin (), vertex->properties.end (),
+                      [axis] (const PlyProperty& p) { return p.name == axis && !p.isList (); }))
       throw SurfaceError (path + ": PLY vertices have no '" + axis + "' property");
   std::uint64_t others = 0;
   double other_bytes = 0;
@@ -243,13 +240,16 @@ checkPlyHeader (const std::string& path, std::size_t max_vertices)
   if (other_bytes > static_cast<double> (available))
     throw SurfaceError (path + ": the PLY header claims more elements than the file's " + std::to_string (available) +
                         " bytes of data can hold (truncated or corrupt file)");
+  return header;
 }
 
-void
+PcdHeader
 checkPcdHeader (const std::string& path, std::size_t max_vertices)
 {
   std::uint64_t header_bytes = 0;
   const auto header = readPcdHeader (path, header_bytes);
+  PcdHeader h;
+  h.header_bytes = header_bytes;
   const auto width = pcdCount (path, header, "WIDTH"), height = pcdCount (path, header, "HEIGHT");
   const auto points = header.count ("POINTS") ? pcdCount (path, header, "POINTS") : width * height;
   checkClaimedCounts (path, std::max ({width, height, points}), 0, 0.0, 0.0, 0, max_vertices);
@@ -272,6 +272,24 @@ checkPcdHeader (const std::string& path, std::size_t max_vertices)
   }
   else
     throw SurfaceError (path + ": PCD DATA '" + data + "' is not ascii, binary or binary_compressed");
+  h.fields = header.at ("FIELDS");
+  h.types = header.count ("TYPE") ? header.at ("TYPE") : std::vector<std::string> ();
+  if (h.types.size () != h.fields.size ())
+    throw SurfaceError (path + ": PCD header's TYPE does not list one type per field");
+  for (std::size_t f = 0; f < h.fields.size (); ++f)
+  {
+    h.sizes.push_back (std::stoull (header.at ("SIZE")[f]));
+    h.counts.push_back (header.count ("COUNT") ? std::stoull (header.at ("COUNT")[f]) : 1);
+    const auto& t = h.types[f];
+    if (t != "F" && t != "I" && t != "U")
+      throw SurfaceError (path + ": PCD field '" + h.fields[f] + "' has type '" + t + "' (F, I or U expected)");
+    if (t == "F" && h.sizes[f] != 4 && h.sizes[f] != 8)
+      throw SurfaceError (path + ": PCD field '" + h.fields[f] + "' is a float of " + std::to_string (h.sizes[f]) + " bytes");
+  }
+  h.points = points;
+  h.point_step = step;
+  h.data = data;
+  return h;
 }
 
 } // namespace detail

@@ -1,13 +1,10 @@
 #include "header_checks.h"
+#include "raw_readers.h"
 
 #include <pcl_sgsoft/atomic_file.h>
 #include <pcl_sgsoft/mesh/surface_io.h>
 #include <pcl_sgsoft/mesh/pcl_conversions.h>
 
-#include <pcl/PCLPointCloud2.h>
-#include <pcl/conversions.h>
-#include <pcl/io/pcd_io.h>
-#include <pcl/io/ply_io.h>
 
 #include <algorithm>
 #include <cctype>
@@ -215,24 +212,15 @@ readObj (const std::string& path, std::size_t max_vertices)
 Surface
 readPcd (const std::string& path, std::size_t max_vertices)
 {
-  detail::checkPcdHeader (path, max_vertices);
-  pcl::PCLPointCloud2 blob;
-  if (pcl::io::loadPCDFile (path, blob) < 0)
-    throw SurfaceError (path + ": cannot read PCD file");
-  pcl::PointCloud<pcl::PointXYZ> cloud;
-  pcl::fromPCLPointCloud2 (blob, cloud);
-  return fromPointCloud (cloud, path);
+  const auto raw = detail::readPcdFile (path, max_vertices);
+  return assemble (path, raw.points, raw.polygons);
 }
 
 Surface
 readPly (const std::string& path, std::size_t max_vertices)
 {
-  detail::checkPlyHeader (path, max_vertices);
-  pcl::PolygonMesh mesh;
-  pcl::PLYReader reader;
-  if (reader.read (path, mesh) < 0)
-    throw SurfaceError (path + ": cannot read PLY file");
-  return fromPolygonMesh (mesh, path);
+  const auto raw = detail::readPlyFile (path, max_vertices);
+  return assemble (path, raw.points, raw.polygons);
 }
 
 } // namespace
