@@ -21,14 +21,16 @@ template <typename T>
 void
 put (std::string& out, const T* data, std::size_t count)
 {
-  out.append (reinterpret_cast<const char*> (data), count * sizeof (T));
+  if (count > 0)
+    out.append (reinterpret_cast<const char*> (data), count * sizeof (T));
 }
 
 template <typename T>
 void
 take (const std::string& in, std::size_t& at, T* data, std::size_t count)
 {
-  std::memcpy (data, in.data () + at, count * sizeof (T));
+  if (count > 0) // data may be null for an empty part
+    std::memcpy (data, in.data () + at, count * sizeof (T));
   at += count * sizeof (T);
 }
 

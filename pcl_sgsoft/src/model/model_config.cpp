@@ -1,5 +1,7 @@
 #include <pcl_sgsoft/model/model_config.h>
 
+#include "../json_fits.h"
+
 #include <nlohmann/json.hpp>
 
 #include <stdexcept>
@@ -59,7 +61,7 @@ modelConfigFromJson (const std::string& text)
   ModelConfig c;
   auto get = [] (const nlohmann::json& o, const char* key, auto& field) {
     if (o.contains (key))
-      field = o.at (key).get<std::decay_t<decltype (field)>> ();
+      field = fittingValue<std::decay_t<decltype (field)>> (o.at (key), key);
   };
   try
   {

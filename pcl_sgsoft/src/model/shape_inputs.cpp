@@ -39,7 +39,11 @@ readMatrix (std::istream& in, M& m)
   std::int64_t r = 0, c = 0;
   in.read (reinterpret_cast<char*> (&r), sizeof r);
   in.read (reinterpret_cast<char*> (&c), sizeof c);
-  if (!in || r < 0 || c < 0 || r > (1ll << 32) || c > (1ll << 32) ||
+  // A vector type has one fixed dimension: a file that gives another is refused (Eigen would
+  // otherwise report rows x 1 elements and allocate rows x c of them).
+  const bool fixed_fits = (M::RowsAtCompileTime == Eigen::Dynamic || r == M::RowsAtCompileTime) &&
+                          (M::ColsAtCompileTime == Eigen::Dynamic || c == M::ColsAtCompileTime);
+  if (!in || !fixed_fits || r < 0 || c < 0 || r > (1ll << 32) || c > (1ll << 32) ||
       static_cast<std::uint64_t> (r) * static_cast<std::uint64_t> (c) * sizeof (typename M::Scalar) > remainingBytes (in))
     throw std::runtime_error ("corrupt or truncated shape-input file (a matrix larger than the file)");
   m.resize (r, c);

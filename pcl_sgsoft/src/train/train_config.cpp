@@ -1,5 +1,7 @@
 #include <pcl_sgsoft/train/train_config.h>
 
+#include "../json_fits.h"
+
 #include <nlohmann/json.hpp>
 
 #include <fstream>
@@ -63,7 +65,7 @@ struct Reader
   {
     field_name = key;
     if (o.contains (key))
-      value = o.at (key).get<T> ();
+      value = fittingValue<T> (o.at (key), key);
   }
 
   /** [min, max] with 0 < min <= max <= upper, when the key is there. */
