@@ -68,6 +68,10 @@ add_test(NAME consumer_project_builds_against_install
     -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer_check -DDATA=${CMAKE_SOURCE_DIR}/examples/data
     "-DCONSUMER_FLAGS=${SGSOFT_SANITIZER_FLAGS_STRING}"
+    # The library's compiler: under ASan, GCC and clang disagree on whether malloc aligns for
+    # Eigen (GCC defines __SANITIZE_ADDRESS__, clang does not), and memory one allocates the
+    # other frees wrongly.
+    -DCONSUMER_COMPILER=${CMAKE_CXX_COMPILER}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer_check.cmake)
 set_tests_properties(consumer_project_builds_against_install PROPERTIES TIMEOUT 900)
 
