@@ -113,3 +113,11 @@ add_test(NAME batch_mpi_resume_and_shards
     -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DINDEX=$<TARGET_FILE:sgsoft_index> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/batch_check
     -P ${CMAKE_CURRENT_SOURCE_DIR}/batch_check.cmake)
 set_tests_properties(batch_mpi_resume_and_shards PROPERTIES TIMEOUT 900)
+
+# Under the sanitizers: the GL driver VTK renders with and OpenMPI's components are loaded with
+# dlopen and unloaded before exit, so LeakSanitizer cannot name (or suppress) the leaks it finds
+# in them; these two tests run with leak detection off (every other check stays on).
+if(SGSOFT_SANITIZE OR SGSOFT_BUILD_FUZZERS)
+  set_tests_properties(view_screenshot_is_a_real_render batch_mpi_resume_and_shards PROPERTIES
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:detect_stack_use_after_return=1")
+endif()

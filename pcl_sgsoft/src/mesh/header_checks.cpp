@@ -158,7 +158,7 @@ pcdPointStep (const std::string& path, const std::map<std::string, std::vector<s
   {
     const auto size = parseCount (path, sizes[f], "PCD field size");
     const auto count = parseCount (path, counts[f], "PCD field count");
-    if ((size != 1 && size != 2 && size != 4 && size != 8) || count > 100000)
+    if ((size != 1 && size != 2 && size != 4 && size != 8) || count < 1 || count > 100000)
       throw SurfaceError (path + ": PCD field '" + fields[f] + "' has size " + sizes[f] + " and count " + counts[f]);
     step += size * count;
   }

@@ -6,6 +6,7 @@
 #include <pcl/io/lzf.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -85,7 +86,8 @@ private:
 long
 listLength (const std::string& path, double n, bool face)
 {
-  if (!(n >= 0) || n != static_cast<double> (static_cast<long> (n)) || (face && n > 1000) || n > 1e7)
+  // The range first: converting a value outside long's range is undefined.
+  if (!(n >= 0 && n <= 1e7) || (face && n > 1000) || n != std::floor (n))
     throw SurfaceError (path + ": PLY list of " + std::to_string (n) + " items (corrupt file)");
   return static_cast<long> (n);
 }
