@@ -18,6 +18,20 @@
 namespace sgsoft_fuzz {
 namespace {
 
+/** Runs \a read; the errors a reader reports for bad input are the expected outcome. */
+template <typename F>
+void
+quietly (F read)
+{
+  try
+  {
+    read ();
+  }
+  catch (const std::exception&)
+  {
+  }
+}
+
 /** The readers take file names: each input is written to a file of this process's own. */
 std::string
 asFile (const std::uint8_t* data, std::size_t size, const std::string& extension)
@@ -38,13 +52,7 @@ readSurface (const std::uint8_t* data, std::size_t size, const char* extension)
   pcl::sgsoft::ValidationOptions options;
   options.allow_components = true;
   options.max_vertices = 200000;
-  try
-  {
-    pcl::sgsoft::loadSurface (asFile (data, size, extension), options);
-  }
-  catch (const std::exception&)
-  {
-  }
+  quietly ([&] { pcl::sgsoft::loadSurface (asFile (data, size, extension), options); });
 }
 
 void off (const std::uint8_t* d, std::size_t n) { readSurface (d, n, "off"); }
@@ -56,83 +64,35 @@ void
 integerFiles (const std::uint8_t* d, std::size_t n)
 {
   const std::string path = asFile (d, n, "vts");
-  try
-  {
-    pcl::sgsoft::readVts (path);
-  }
-  catch (const std::exception&)
-  {
-  }
-  try
-  {
-    pcl::sgsoft::readMap (path);
-  }
-  catch (const std::exception&)
-  {
-  }
+  quietly ([&] { pcl::sgsoft::readVts (path); });
+  quietly ([&] { pcl::sgsoft::readMap (path); });
 }
 
 void
 model (const std::uint8_t* d, std::size_t n)
 {
-  try
-  {
-    pcl::sgsoft::SGSoftModel::load (asFile (d, n, "sgsoft"));
-  }
-  catch (const std::exception&)
-  {
-  }
+  quietly ([&] { pcl::sgsoft::SGSoftModel::load (asFile (d, n, "sgsoft")); });
 }
 
 void
 jsonConfig (const std::uint8_t* d, std::size_t n)
 {
-  try
-  {
-    pcl::sgsoft::modelConfigFromJson (std::string (reinterpret_cast<const char*> (d), n));
-  }
-  catch (const std::exception&)
-  {
-  }
-  try
-  {
-    pcl::sgsoft::loadTrainConfig (asFile (d, n, "json"));
-  }
-  catch (const std::exception&)
-  {
-  }
+  quietly ([&] { pcl::sgsoft::modelConfigFromJson (std::string (reinterpret_cast<const char*> (d), n)); });
+  quietly ([&] { pcl::sgsoft::loadTrainConfig (asFile (d, n, "json")); });
 }
 
 void
 binaryCaches (const std::uint8_t* d, std::size_t n)
 {
   const std::string path = asFile (d, n, "bin");
-  try
-  {
-    pcl::sgsoft::loadShapeInputs (path);
-  }
-  catch (const std::exception&)
-  {
-  }
-  try
-  {
-    pcl::sgsoft::loadCorrespondenceField (path);
-  }
-  catch (const std::exception&)
-  {
-  }
+  quietly ([&] { pcl::sgsoft::loadShapeInputs (path); });
+  quietly ([&] { pcl::sgsoft::loadCorrespondenceField (path); });
 }
 
 void
 descriptorFile (const std::uint8_t* d, std::size_t n)
 {
-  try
-  {
-    pcl::sgsoft::loadDescriptorFile (asFile (d, n, "sgdesc"));
-  }
-  catch (const std::exception&)
-  {
-  }
+  quietly ([&] { pcl::sgsoft::loadDescriptorFile (asFile (d, n, "sgdesc")); });
 }
 
 } // namespace
