@@ -8,7 +8,6 @@
 #include <pcl_sgsoft/model/shape_inputs.h>
 #include <pcl_sgsoft/descriptors/descriptor_matching.h>
 
-#include <chrono>
 #include <cstdlib>
 #include <stdexcept>
 #include <unistd.h>
@@ -29,13 +28,6 @@ modelPathOrDefault (const std::string& path)
   return path.empty () ? defaultModelPath () : path;
 }
 
-namespace {
-double
-since (std::chrono::steady_clock::time_point t)
-{
-  return std::chrono::duration<double> (std::chrono::steady_clock::now () - t).count ();
-}
-} // namespace
 
 MatchedShapes
 matchFiles (const std::string& source_path, const std::string& target_path, const LazyModel& model,

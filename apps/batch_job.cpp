@@ -37,7 +37,7 @@ outputsVerify (const ManifestEntry& entry, const BatchLayout& layout, const Lazy
   try
   {
     const DescriptorFile d = loadDescriptorFile (layout.descriptors (entry.id));
-    if (d.model != model.get ().identity () || d.shape_hash != fileHash (entry.path))
+    if (d.model != model.identity () || d.shape_hash != fileHash (entry.path))
       return false;
     return !with_map || static_cast<int> (readMap (layout.map (entry.id)).size ()) == d.file_vertices;
   }

@@ -71,6 +71,14 @@ LazyModel::get () const
   return *model_;
 }
 
+const std::string&
+LazyModel::identity () const
+{
+  if (identity_.empty ())
+    identity_ = get ().identity ();
+  return identity_;
+}
+
 std::string
 LazyModel::path () const
 {
@@ -107,7 +115,7 @@ describeFile (const std::string& path, const LazyModel& model, const ValidationO
   t = std::chrono::steady_clock::now ();
   describeSurface (d, model.get ());
   d.shape.surface = d.surface.get ();
-  d.model_identity = model.get ().identity ();
+  d.model_identity = model.identity ();
   d.seconds_describe = since (t);
   return d;
 }
@@ -134,9 +142,9 @@ checkSameModel (const DescribedFile& a, const DescribedFile& b, const LazyModel&
   if (a.model_identity != b.model_identity)
     throw std::runtime_error (b.path + ": described by model " + b.model_identity + ", but " + a.path + " by model " +
                               a.model_identity + " (describe both with the same model)");
-  if (model.named () && a.from_descriptor_file && a.model_identity != model.get ().identity ())
+  if (model.named () && a.from_descriptor_file && a.model_identity != model.identity ())
     throw std::runtime_error (a.path + ": described by model " + a.model_identity + ", not by " + model.path () + " (" +
-                              model.get ().identity () + ")");
+                              model.identity () + ")");
 }
 
 MirroredDescriptors

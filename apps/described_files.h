@@ -26,6 +26,10 @@ public:
   const pcl::sgsoft::SGSoftModel&
   get () const;
 
+  /** SGSoftModel::identity() of the model, computed once (it hashes every tensor). */
+  const std::string&
+  identity () const;
+
   /** The model file (the default's path when none was named). */
   std::string
   path () const;
@@ -37,6 +41,7 @@ public:
 private:
   std::string path_;
   mutable pcl::sgsoft::SGSoftModel::ConstPtr model_;
+  mutable std::string identity_;
 };
 
 /** A shape file or a descriptor file, described. */

@@ -1,4 +1,5 @@
 #include <pcl_sgsoft/eval/distance_cache.h>
+#include <pcl_sgsoft/model/descriptor_file.h>
 #include <pcl_sgsoft/atomic_file.h>
 #include <pcl_sgsoft/geodesics/heat_method.h>
 
@@ -90,20 +91,7 @@ writeCached (const fs::path& file, std::uint64_t key, std::int64_t n, const std:
 std::uint64_t
 hashFile (const std::string& path)
 {
-  std::ifstream in (path, std::ios::binary);
-  if (!in)
-    throw std::runtime_error (path + ": cannot open file to hash");
-  std::uint64_t h = 1469598103934665603ull;
-  char buf[1 << 16];
-  while (in.read (buf, sizeof buf) || in.gcount () > 0)
-  {
-    for (std::streamsize i = 0; i < in.gcount (); ++i)
-    {
-      h ^= static_cast<unsigned char> (buf[i]);
-      h *= 1099511628211ull;
-    }
-  }
-  return h;
+  return fileHash (path); // the same FNV-1a as descriptor files, so cache keys stay as they were
 }
 
 GeodesicDistanceCache::GeodesicDistanceCache (std::string directory) : directory_ (std::move (directory)) {}

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace pcl {
 namespace sgsoft {
@@ -98,7 +99,14 @@ isDescriptorFile (const std::string& path)
 std::uint64_t
 fileHash (const std::string& path)
 {
-  return fnv1a (readAll (path));
+  std::ifstream in (path, std::ios::binary);
+  if (!in)
+    throw std::runtime_error (path + ": cannot open file to hash");
+  std::uint64_t h = fnv1a ("");
+  std::vector<char> buffer (1 << 16);
+  while (in.read (buffer.data (), static_cast<std::streamsize> (buffer.size ())) || in.gcount () > 0)
+    h = fnv1a (buffer.data (), static_cast<std::size_t> (in.gcount ()), h);
+  return h;
 }
 
 void
