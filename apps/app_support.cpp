@@ -7,6 +7,10 @@
 #include <pcl_sgsoft/mesh/surface_io.h>
 #include <pcl_sgsoft/model/shape_inputs.h>
 #include <pcl_sgsoft/descriptors/descriptor_matching.h>
+#include <pcl_sgsoft/registration/lifted_map.h>
+
+#include <chrono>
+#include <memory>
 
 #include <cstdlib>
 #include <stdexcept>
@@ -31,13 +35,43 @@ modelPathOrDefault (const std::string& path)
 
 MatchedShapes
 matchFiles (const std::string& source_path, const std::string& target_path, const LazyModel& model,
-            const DenseMapOptions& options, Directions directions, const ValidationOptions& load_options,
+            const DenseMapOptions& options, Directions directions, const ShapeLoadOptions& load_options,
             bool accept_descriptor_files)
 {
   const DescribedFile source = describeFile (source_path, model, load_options, accept_descriptor_files);
   const DescribedFile target = describeFile (target_path, model, load_options, accept_descriptor_files);
   return matchDescribed (source, target, model, options, directions);
 }
+
+namespace {
+
+/** Both shapes are shape files and at least one went through a working proxy: the maps are made
+ * between the proxies, then lifted to every vertex. */
+bool
+matchThroughProxies (const DescribedFile& a, const DescribedFile& b)
+{
+  return (a.proxy || b.proxy) && a.surface && b.surface;
+}
+
+/** The shape the dense map sees: the proxy when matching through proxies, else the shape. */
+const DescribedShape&
+matchingLevel (const DescribedFile& d, bool through_proxies)
+{
+  return through_proxies && d.proxy ? d.proxy_shape : d.shape;
+}
+
+/** The proxy of \a d, or \a d as its own proxy (built into \a own when needed). */
+const WorkingProxy&
+proxyOf (const DescribedFile& d, std::unique_ptr<WorkingProxy>& own)
+{
+  if (d.proxy)
+    return *d.proxy;
+  if (!own)
+    own = std::make_unique<WorkingProxy> (identityProxy (*d.surface));
+  return *own;
+}
+
+} // namespace
 
 MatchedShapes
 matchDescribed (const DescribedFile& source, const DescribedFile& target, const LazyModel& model,
@@ -46,9 +80,13 @@ matchDescribed (const DescribedFile& source, const DescribedFile& target, const 
   checkSameModel (source, target, model);
   if (options.left_right && (source.from_descriptor_file || target.from_descriptor_file))
     throw std::runtime_error ("--left-right needs the shapes themselves, not descriptor files");
+  const bool through_proxies = matchThroughProxies (source, target);
   for (const DescribedFile* d : {&source, &target})
-    if (options.refine && d->shape.basis.values.size () == 0)
-      throw std::runtime_error (d->path + ": has no Laplacian basis (written with --no-basis): match it with --raw");
+    if (options.refine && matchingLevel (*d, through_proxies).basis.values.size () == 0)
+      throw std::runtime_error (d->path + (d->from_descriptor_file
+                                               ? ": has no Laplacian basis (written with --no-basis, or of a shape above "
+                                                 "the working resolution): match it with --raw"
+                                               : ": has no Laplacian basis: match it with --raw"));
   MatchedShapes m;
   if (source.surface)
     m.source = *source.surface;
@@ -61,17 +99,32 @@ matchDescribed (const DescribedFile& source, const DescribedFile& target, const 
   m.notes.insert (m.notes.end (), target.notes.begin (), target.notes.end ());
   m.seconds_load = source.seconds_load + target.seconds_load;
   m.seconds_describe = source.seconds_describe + target.seconds_describe;
+  m.seconds_proxy = source.seconds_proxy + target.seconds_proxy;
+  std::unique_ptr<WorkingProxy> own_source, own_target;
   // One direction's map, its times added to the split.
-  auto mapOf = [&] (const DescribedFile& from, const DescribedFile& to) {
-    DenseMap map = denseMap (from.shape, to.shape, options, mirroredDescriptors (from, model));
+  auto mapOf = [&] (const DescribedFile& from, const DescribedFile& to, std::unique_ptr<WorkingProxy>& own_from,
+                    std::unique_ptr<WorkingProxy>& own_to) {
+    DenseMap map = denseMap (matchingLevel (from, through_proxies), matchingLevel (to, through_proxies), options,
+                             mirroredDescriptors (from, model));
     m.seconds_match += map.seconds_search;
     m.seconds_refine += map.seconds_refine;
     m.seconds_decision += map.seconds_decision;
+    if (through_proxies)
+    {
+      const auto t = std::chrono::steady_clock::now ();
+      const LiftedShape a{&proxyOf (from, own_from), from.shape.descriptors, from.surface.get ()},
+          b{&proxyOf (to, own_to), to.shape.descriptors, to.surface.get ()};
+      // A raw map is a descriptor search, done coarse to fine; a refined one is followed by position.
+      map.source_to_target =
+          (options.refine || options.left_right ? liftedMapByPosition (a, b, map.source_to_target) : liftedMap (a, b, map.source_to_target))
+              .index;
+      m.seconds_lift += std::chrono::duration<double> (std::chrono::steady_clock::now () - t).count ();
+    }
     return map;
   };
   if (directions != Directions::Backward)
   {
-    const DenseMap forward = mapOf (source, target);
+    const DenseMap forward = mapOf (source, target, own_source, own_target);
     m.source_to_target = forward.source_to_target;
     m.choice = forward.choice;
     m.tried_alternative = forward.tried_alternative;
@@ -82,7 +135,7 @@ matchDescribed (const DescribedFile& source, const DescribedFile& target, const 
                             .dot (target.shape.descriptors.row (m.source_to_target[i]));
   }
   if (directions != Directions::Forward)
-    m.target_to_source = mapOf (target, source).source_to_target;
+    m.target_to_source = mapOf (target, source, own_target, own_source).source_to_target;
   return m;
 }
 
@@ -103,7 +156,7 @@ mapInFileNumbering (const MatchedShapes& m)
 }
 
 std::vector<double>
-groundTruthErrors (const MatchedShapes& m, const std::string& source_vts, const std::string& target_vts)
+groundTruthErrors (const MatchedShapes& m, const std::string& source_vts, const std::string& target_vts, int sample)
 {
   // Ground truth indexes the file's vertices; the loaded surfaces keep them all unless a
   // repair rule removed some, so translate through original_index.
@@ -124,8 +177,20 @@ groundTruthErrors (const MatchedShapes& m, const std::string& source_vts, const 
     }
     return gt;
   };
-  const auto sg = toLoaded (m.source, readVts (source_vts), source_vts);
-  const auto tg = toLoaded (m.target, readVts (target_vts), target_vts);
+  auto sg = toLoaded (m.source, readVts (source_vts), source_vts);
+  auto tg = toLoaded (m.target, readVts (target_vts), target_vts);
+  if (sample > 0 && sample < static_cast<int> (sg.size ()) && sg.size () == tg.size ())
+  {
+    std::vector<int> s, t;
+    for (long k = 0; k < sample; ++k)
+    {
+      const auto line = static_cast<std::size_t> (k * static_cast<long> (sg.size ()) / sample);
+      s.push_back (sg[line]);
+      t.push_back (tg[line]);
+    }
+    sg.swap (s);
+    tg.swap (t);
+  }
   return geodesicErrorsOnSurface (m.target, m.source_to_target, sg, tg);
 }
 

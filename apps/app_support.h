@@ -32,6 +32,8 @@ struct MatchedShapes
   bool tried_alternative = false;
   double orientation = 0;                                  // mapOrientation() score of source_to_target
   double seconds_load = 0, seconds_describe = 0, seconds_match = 0, seconds_refine = 0, seconds_decision = 0;
+  double seconds_proxy = 0; // building working proxies and lifting descriptors (inside seconds_describe)
+  double seconds_lift = 0;  // carrying proxy maps to every vertex
   std::vector<std::string> notes; // what loading repaired or decided, "FILE: note" each
   int source_file_vertices = 0;   // the source file's vertex count (removal rules may drop some)
   std::vector<int> source_file_index, target_file_index; // the file's vertex of each described row
@@ -52,7 +54,7 @@ enum class Directions
 MatchedShapes
 matchFiles (const std::string& source_path, const std::string& target_path, const LazyModel& model,
             const pcl::sgsoft::DenseMapOptions& options, Directions directions,
-            const pcl::sgsoft::ValidationOptions& load_options = pcl::sgsoft::ValidationOptions (),
+            const ShapeLoadOptions& load_options = ShapeLoadOptions (),
             bool accept_descriptor_files = false);
 
 /** matchFiles() for shapes already described (the --pairs mode describes each shape once). */
@@ -66,9 +68,11 @@ std::vector<int>
 mapInFileNumbering (const MatchedShapes& m);
 
 /** Mean geodesic error (x1, in units of sqrt(target area)) and the per-line errors of a map
- * under ground-truth files (.vts, 1-based, line k of one corresponds to line k of the other). */
+ * under ground-truth files (.vts, 1-based, line k of one corresponds to line k of the other);
+ * with \a sample > 0, only that many evenly spaced lines. */
 std::vector<double>
-groundTruthErrors (const MatchedShapes& shapes, const std::string& source_vts, const std::string& target_vts);
+groundTruthErrors (const MatchedShapes& shapes, const std::string& source_vts, const std::string& target_vts,
+                   int sample = 0);
 
 /** When there is no X display but xvfb-run exists, runs this program again under it (does not
  * return on success). Returns false when no display can be had. */

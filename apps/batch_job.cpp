@@ -115,7 +115,7 @@ BatchLayout::failure (const std::string& id) const
 
 ShapeOutcome
 processShape (const ManifestEntry& entry, const BatchLayout& layout, const LazyModel& model,
-              const DescribedFile* template_shape, const DenseMapOptions& options, const ValidationOptions& load_options)
+              const DescribedFile* template_shape, const DenseMapOptions& options, const ShapeLoadOptions& load_options)
 {
   ShapeOutcome outcome;
   const auto start = std::chrono::steady_clock::now ();

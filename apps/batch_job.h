@@ -48,7 +48,7 @@ struct ShapeOutcome
 ShapeOutcome
 processShape (const ManifestEntry& entry, const BatchLayout& layout, const LazyModel& model,
               const DescribedFile* template_shape, const pcl::sgsoft::DenseMapOptions& options,
-              const pcl::sgsoft::ValidationOptions& load_options);
+              const ShapeLoadOptions& load_options);
 
 /** Gathers the per-shape report lines and failures into OUT/report.tsv and OUT/failed.tsv (in
  * manifest order); returns the number of failures. */

@@ -65,15 +65,22 @@ addLoadOptions (CLI::App& app, MapFlags& flags)
                   "Refuse input files that claim more vertices than this (faces: four times as many)")
       ->capture_default_str ()
       ->group ("Loading");
+  app.add_option ("--working-resolution", flags.working_resolution,
+                  "Shapes with more vertices are described through a simplified proxy of this many vertices, "
+                  "and the result carried back to every vertex (0: describe every shape as it is)")
+      ->capture_default_str ()
+      ->check (CLI::NonNegativeNumber)
+      ->group ("Loading");
 }
 
-pcl::sgsoft::ValidationOptions
+ShapeLoadOptions
 loadOptions (const MapFlags& flags)
 {
-  pcl::sgsoft::ValidationOptions o;
-  o.allow_components = true;
-  o.keep_largest_component = flags.largest_component;
-  o.max_vertices = flags.max_vertices;
+  ShapeLoadOptions o;
+  o.validation.allow_components = true;
+  o.validation.keep_largest_component = flags.largest_component;
+  o.validation.max_vertices = flags.max_vertices;
+  o.working.vertices = flags.working_resolution;
   return o;
 }
 

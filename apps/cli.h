@@ -2,6 +2,8 @@
 // with the project's exit codes and one-line errors.
 #pragma once
 
+#include "described_files.h"
+
 #include <pcl_sgsoft/mesh/surface_validation.h>
 #include <pcl_sgsoft/registration/dense_map.h>
 
@@ -20,7 +22,7 @@ int
 runApp (CLI::App& app, int argc, char** argv, const std::function<void ()>& body);
 
 /** What the matching apps share: --raw, --zoomout F L S, --left-right, --largest-component,
- * --max-vertices N. */
+ * --max-vertices N, --working-resolution N. */
 struct MapFlags
 {
   bool raw = false;
@@ -28,13 +30,14 @@ struct MapFlags
   std::vector<int> zoomout; ///< first, last, step; empty = the defaults
   bool largest_component = false;
   std::size_t max_vertices = pcl::sgsoft::kDefaultMaxVertices;
+  int working_resolution = pcl::sgsoft::WorkingResolutionOptions ().vertices;
 };
 
 /** Adds the MapFlags options to \a app, in an option group of their own. */
 void
 addMapOptions (CLI::App& app, MapFlags& flags);
 
-/** Adds only the loading options of MapFlags (--largest-component, --max-vertices). */
+/** Adds only the loading options of MapFlags (--largest-component, --max-vertices, --working-resolution). */
 void
 addLoadOptions (CLI::App& app, MapFlags& flags);
 
@@ -44,8 +47,9 @@ mapOptions (const MapFlags& flags);
 
 /** How the matching apps load shapes: several connected components are matched as a whole
  * (the largest described, the rest through their nearest vertices, with a note), or with
- * --largest-component only the largest is kept; files claiming more than --max-vertices are refused. */
-pcl::sgsoft::ValidationOptions
+ * --largest-component only the largest is kept; files claiming more than --max-vertices are refused;
+ * shapes above --working-resolution are described through a proxy. */
+ShapeLoadOptions
 loadOptions (const MapFlags& flags);
 
 } // namespace sgsoft_apps

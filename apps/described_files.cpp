@@ -37,14 +37,13 @@ readDescriptorFile (const std::string& path)
   return d;
 }
 
-/** Network inputs and descriptors; errors from deep inside name the file. */
-void
-describeSurface (DescribedFile& d, const SGSoftModel& model)
+/** Runs \a step; errors from deep inside name the file. */
+template <typename Step> void
+namingTheFile (const DescribedFile& d, const Step& step)
 {
   try
   {
-    d.inputs = computeShapeInputs (*d.surface, model.config ().inputs);
-    d.shape.descriptors = model.describe (d.inputs);
+    step ();
   }
   catch (const std::exception& e)
   {
@@ -53,8 +52,47 @@ describeSurface (DescribedFile& d, const SGSoftModel& model)
       throw;
     throw std::runtime_error (d.path + ": cannot be described (" + what + ")");
   }
-  d.shape.basis = std::move (d.inputs.eigenpairs);
+}
+
+/** Network inputs and descriptors of \a surface, into \a shape (with its basis). */
+void
+describeSurface (DescribedFile& d, const Surface& surface, DescribedShape& shape, const SGSoftModel& model)
+{
+  namingTheFile (d, [&] {
+    d.inputs = computeShapeInputs (surface, model.config ().inputs);
+    shape.descriptors = model.describe (d.inputs);
+  });
+  shape.basis = std::move (d.inputs.eigenpairs);
+  shape.surface = &surface;
   d.inputs.eigenpairs = Eigenpairs ();
+}
+
+/** The proxy's validation: its simplification may leave needles and slivers, and the pieces of
+ * a shape with several stay several. */
+ValidationOptions
+proxyValidation ()
+{
+  ValidationOptions o;
+  o.allow_components = true;
+  return o;
+}
+
+/** A shape above the working resolution: the proxy is described, and its descriptors lifted. */
+void
+describeThroughProxy (DescribedFile& d, const SGSoftModel& model, const WorkingResolutionOptions& working)
+{
+  auto t = std::chrono::steady_clock::now ();
+  namingTheFile (d, [&] {
+    d.proxy = std::make_shared<WorkingProxy> (buildWorkingProxy (*d.surface, working));
+    validateSurface (d.proxy->surface, proxyValidation ());
+  });
+  d.seconds_proxy = since (t);
+  d.notes.push_back (d.path + ": " + std::to_string (d.surface->numVertices ()) + " vertices, described through a " +
+                     std::to_string (d.proxy->surface.numVertices ()) + "-vertex working proxy (--working-resolution)");
+  describeSurface (d, d.proxy->surface, d.proxy_shape, model);
+  t = std::chrono::steady_clock::now ();
+  d.shape.descriptors = liftRows (*d.proxy, d.proxy_shape.descriptors, true);
+  d.seconds_proxy += since (t);
 }
 
 } // namespace
@@ -92,7 +130,7 @@ LazyModel::named () const
 }
 
 DescribedFile
-describeFile (const std::string& path, const LazyModel& model, const ValidationOptions& load_options,
+describeFile (const std::string& path, const LazyModel& model, const ShapeLoadOptions& load_options,
               bool accept_descriptor_files)
 {
   if (accept_descriptor_files && isDescriptorFile (path))
@@ -101,7 +139,7 @@ describeFile (const std::string& path, const LazyModel& model, const ValidationO
   d.path = path;
   auto t = std::chrono::steady_clock::now ();
   ValidationReport report;
-  d.surface = std::make_shared<Surface> (loadSurface (path, load_options, &report));
+  d.surface = std::make_shared<Surface> (loadSurface (path, load_options.validation, &report));
   for (const auto& note : report.notes)
     d.notes.push_back (path + ": " + note);
   d.file_vertices = report.input_vertices;
@@ -113,8 +151,13 @@ describeFile (const std::string& path, const LazyModel& model, const ValidationO
   }
   d.seconds_load = since (t);
   t = std::chrono::steady_clock::now ();
-  describeSurface (d, model.get ());
-  d.shape.surface = d.surface.get ();
+  if (needsWorkingProxy (*d.surface, load_options.working))
+  {
+    describeThroughProxy (d, model.get (), load_options.working);
+    d.shape.surface = d.surface.get ();
+  }
+  else
+    describeSurface (d, *d.surface, d.shape, model.get ());
   d.model_identity = model.identity ();
   d.seconds_describe = since (t);
   return d;

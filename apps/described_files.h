@@ -3,6 +3,7 @@
 #pragma once
 
 #include <pcl_sgsoft/mesh/surface_validation.h>
+#include <pcl_sgsoft/mesh/working_proxy.h>
 #include <pcl_sgsoft/model/descriptor_file.h>
 #include <pcl_sgsoft/model/sgsoft_model.h>
 #include <pcl_sgsoft/model/shape_inputs.h>
@@ -44,14 +45,27 @@ private:
   mutable std::string identity_;
 };
 
+/** How the apps load a shape file: validation and repair, then the working resolution above
+ * which it is described through a proxy. */
+struct ShapeLoadOptions
+{
+  pcl::sgsoft::ValidationOptions validation;
+  pcl::sgsoft::WorkingResolutionOptions working;
+};
+
 /** A shape file or a descriptor file, described. */
 struct DescribedFile
 {
   std::string path;
   bool from_descriptor_file = false;
   std::shared_ptr<pcl::sgsoft::Surface> surface; ///< the loaded shape (null for descriptor files)
-  pcl::sgsoft::ShapeInputs inputs;              ///< network inputs (shape files), for the mirror image
-  pcl::sgsoft::DescribedShape shape;            ///< descriptors, basis, surface
+  pcl::sgsoft::ShapeInputs inputs;              ///< network inputs (shape files; the proxy's when there is one), for the mirror image
+  pcl::sgsoft::DescribedShape shape;            ///< descriptors of every vertex; basis and surface when described directly
+  /** Set when the shape is larger than the working resolution: the network saw this proxy, and
+   * shape.descriptors are its descriptors lifted to every vertex (shape.basis stays empty). */
+  std::shared_ptr<pcl::sgsoft::WorkingProxy> proxy;
+  pcl::sgsoft::DescribedShape proxy_shape; ///< the proxy as the matcher sees it (with proxy)
+  double seconds_proxy = 0;                ///< building the proxy and lifting the descriptors
   std::vector<int> file_index;                  ///< the file's vertex of each described row
   int file_vertices = 0;                        ///< vertices in the shape file
   std::string model_identity;                   ///< SGSoftModel::identity() of the describing model
@@ -67,9 +81,9 @@ struct DescribedFile
 
 /** Loads and describes \a path. Descriptor files (.sgdesc) are read as they are when
  * \a accept_descriptor_files; shape files are validated with \a load_options and described by
- * \a model (errors name the file). */
+ * \a model (errors name the file), through a working proxy when larger than the working resolution. */
 DescribedFile
-describeFile (const std::string& path, const LazyModel& model, const pcl::sgsoft::ValidationOptions& load_options,
+describeFile (const std::string& path, const LazyModel& model, const ShapeLoadOptions& load_options,
               bool accept_descriptor_files = true);
 
 /** The descriptor-file record of a described shape file (with its basis when \a with_basis). */

@@ -42,7 +42,7 @@ sgsoft_apps::DescribedFile
 describeQuery (const std::string& path, const std::string& model_path, const sgsoft_apps::RepositoryIndex& index)
 {
   const sgsoft_apps::LazyModel model (model_path);
-  auto d = sgsoft_apps::describeFile (path, model, ValidationOptions ());
+  auto d = sgsoft_apps::describeFile (path, model, sgsoft_apps::ShapeLoadOptions ());
   if (d.model_identity != index.model ())
     throw std::runtime_error (path + ": described by model " + d.model_identity + ", the index holds model " +
                               index.model () + "'s descriptors");

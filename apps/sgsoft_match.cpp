@@ -37,6 +37,7 @@ struct Outputs
 {
   std::string map, scores, colors;
   std::vector<std::string> gt;
+  int gt_sample = 0; ///< evaluate this many evenly spaced ground-truth lines (0: all)
 };
 
 void
@@ -55,9 +56,14 @@ printSummary (const sgsoft_apps::MatchedShapes& m, const std::string& source_pat
   std::cout << "model " << model.path () << "\n"
             << "source " << describeSide (source_path, m.source, m.source_file_index.size ()) << "\n"
             << "target " << describeSide (target_path, m.target, m.target_file_index.size ()) << "\n"
-            << "time: load " << m.seconds_load << " s, descriptors " << m.seconds_describe << " s, matching "
-            << m.seconds_match << " s, refinement " << m.seconds_refine << " s, left-right " << m.seconds_decision
-            << " s\n";
+            << "time: load " << m.seconds_load << " s, descriptors " << m.seconds_describe << " s";
+  if (m.seconds_proxy > 0)
+    std::cout << " (of which working proxies and lifting " << m.seconds_proxy << " s)";
+  std::cout << ", matching " << m.seconds_match << " s, refinement " << m.seconds_refine << " s, left-right "
+            << m.seconds_decision << " s";
+  if (m.seconds_lift > 0)
+    std::cout << ", full-resolution map " << m.seconds_lift << " s";
+  std::cout << "\n";
   for (const auto& note : m.notes)
     std::cout << "note: " << note << "\n";
   if (m.tried_alternative)
@@ -99,9 +105,9 @@ writeOutputs (const sgsoft_apps::MatchedShapes& m, const Outputs& out)
     writeColours (m, out.colors);
   if (!out.gt.empty ())
   {
-    const auto errors = sgsoft_apps::groundTruthErrors (m, out.gt[0], out.gt[1]);
+    const auto errors = sgsoft_apps::groundTruthErrors (m, out.gt[0], out.gt[1], out.gt_sample);
     std::cout << "mean geodesic error x100: " << 100.0 * mean (errors) << " (median " << 100.0 * median (errors)
-              << ", " << errors.size () << " ground-truth points)\n";
+              << ", " << errors.size () << " ground-truth points" << (out.gt_sample > 0 ? ", evenly spaced" : "") << ")\n";
   }
 }
 
@@ -177,6 +183,11 @@ main (int argc, char** argv)
   app.add_option ("--scores", out.scores, "Write the cosine similarity of each source vertex's match");
   app.add_option ("--colors", out.colors, "Write OUTDIR/source.ply and OUTDIR/target.ply, coloured through the map");
   app.add_option ("--gt", out.gt, "Ground truth SRC.vts TGT.vts: print the mean geodesic error (x100)")->expected (2);
+  app.add_option ("--gt-sample", out.gt_sample,
+                  "Evaluate only this many evenly spaced ground-truth points (one geodesic solve each: large "
+                  "shapes with many points take minutes otherwise)")
+      ->check (CLI::PositiveNumber)
+      ->needs ("--gt");
   sgsoft_apps::addMapOptions (app, map_flags);
   app.callback ([&] {
     if (pairs->count () == 0 && (source_path.empty () || target_path.empty ()))

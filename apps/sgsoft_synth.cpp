@@ -1,5 +1,5 @@
 // sgsoft_synth --out DIR [--makehuman DIR] [--count N] [--seed S] [--rest] [--remesh EDGE]
-//              [--grid FILE.png] [--columns C] [--vts] [--bvh POSE.bvh]
+//              [--points N] [--grid FILE.png] [--columns C] [--vts] [--bvh POSE.bvh]
 // Generates random MakeHuman bodies (shape and pose; --bvh: the first frame of a BVH pose
 // such as MakeHuman's poses/benchmark.bvh instead of random poses), each written as DIR/human_NNNN.off with
 // its parameters (human_NNNN.json). Vertex i of every body is template vertex i; with
@@ -7,9 +7,11 @@
 // human_NNNN.anchors gives each vertex's template vertex (one 0-based index per line) and
 // human_NNNN.labels its body part (skinning parts, see bodyPartScheme()).
 // Each body's remeshing edge length is EDGE times a random factor in [0.9, 1.1], so no two
-// bodies share a triangulation. --vts (with --remesh) writes ground truth in the FAUST
-// convention: line k of every human_NNNN.vts (1-based) names corresponding vertices, over
-// the template vertices that anchor a vertex of every body.
+// bodies share a triangulation. --points N resamples each body (after any remeshing) into a
+// point cloud of N points, written as human_NNNN.ply with its anchors and labels. --vts (with
+// --remesh or --points) writes ground truth in the FAUST convention: line k of every
+// human_NNNN.vts (1-based) names corresponding vertices, over the template vertices that anchor
+// a vertex of every body.
 // sgsoft_synth --training-set CONFIG.json [--cache DIR] builds (or completes, after a kill)
 // the synthetic training set a makehuman-source training configuration names, with the
 // per-shape network inputs cached, exactly as sgsoft_train will read it.
@@ -79,6 +81,7 @@ struct BodyOptions
   unsigned long long seed = 1;
   bool rest = false, vts = false;
   double remesh = 0;
+  int points = 0; ///< > 0: each body resampled into a point cloud of this many points
 };
 
 /** The generated bodies, for the ground truth and the grid picture. */
@@ -94,7 +97,10 @@ void
 writeBody (const fs::path& base, const AnchoredSurface& body, const HumanShape& shape, const HumanPose& pose,
            bool remeshed, const std::vector<int>& body_parts)
 {
-  saveOff (base.string () + ".off", body.surface);
+  if (body.surface.isPointCloud ())
+    savePly (base.string () + ".ply", body.surface);
+  else
+    saveOff (base.string () + ".off", body.surface);
   writeFileAtomically (base.string () + ".json", [&] (std::ostream& out) { out << describe (shape, pose).dump (1) << "\n"; });
   if (!remeshed)
     return;
@@ -168,13 +174,19 @@ generateBodies (const BodyOptions& o)
     AnchoredSurface body = anchorToItself (generator.generate (shape, pose));
     if (o.remesh > 0)
       body = remeshIsotropic (body, o.remesh * std::uniform_real_distribution<double> (0.9, 1.1) (rng));
+    if (o.points > 0)
+    {
+      // A generator of its own, so that the same seed gives the same bodies with or without --points.
+      std::mt19937_64 sampling (o.seed * 1000003ULL + static_cast<unsigned long long> (k));
+      body = resampleToPointCloud (body, o.points, sampling);
+    }
     char stem[64];
     std::snprintf (stem, sizeof stem, "human_%04d", k);
     const fs::path base = fs::path (o.out) / stem;
-    writeBody (base, body, shape, pose, o.remesh > 0, body_parts);
+    writeBody (base, body, shape, pose, o.remesh > 0 || o.points > 0, body_parts);
     recordBody (bodies, base.string (), body, template_rest.numVertices (), o.grid.empty () ? nullptr : &template_colours);
-    std::cerr << "\r[" << (k + 1) << "/" << o.count << "] " << stem << ".off (" << body.surface.numVertices ()
-              << " vertices)" << std::flush;
+    std::cerr << "\r[" << (k + 1) << "/" << o.count << "] " << stem << (o.points > 0 ? ".ply (" : ".off (")
+              << body.surface.numVertices () << (o.points > 0 ? " points)" : " vertices)") << std::flush;
   }
   const double seconds = std::chrono::duration<double> (std::chrono::steady_clock::now () - start).count ();
   std::cerr << "\n";
@@ -212,7 +224,12 @@ main (int argc, char** argv)
   app.add_option ("--remesh", o.remesh, "Isotropic remeshing edge length, in units of sqrt(area) (x a random 0.9-1.1)");
   app.add_option ("--grid", o.grid, "Render all bodies into one PNG (needs a display: xvfb-run -a)");
   app.add_option ("--columns", o.columns, "Columns of the grid")->capture_default_str ()->check (CLI::PositiveNumber);
-  app.add_flag ("--vts", o.vts, "With --remesh: FAUST-style ground truth over the template vertices every body keeps");
+  app.add_option ("--points", o.points,
+                  "Resample each body (after --remesh) into a point cloud of this many points, written as "
+                  "human_NNNN.ply with its anchors and labels")
+      ->check (CLI::PositiveNumber);
+  app.add_flag ("--vts", o.vts,
+                "With --remesh or --points: FAUST-style ground truth over the template vertices every body keeps");
   app.add_option ("--bvh", o.bvh, "Pose every body with the first frame of this BVH file");
   auto* set_option = app.add_option ("--training-set", training_set,
                                      "Build (or complete) the synthetic training set of this configuration")

@@ -11,6 +11,7 @@ add_library(pcl_sgsoft SHARED
   src/mesh/vertex_split.cpp
   src/mesh/vertex_subset.cpp
   src/mesh/local_triangulation.cpp
+  src/mesh/working_proxy.cpp
   src/geodesics/geodesic_solver.cpp
   src/geodesics/heat_method.cpp
   src/geodesics/graph_geodesics.cpp
@@ -22,6 +23,7 @@ add_library(pcl_sgsoft SHARED
   src/registration/map_orientation.cpp
   src/registration/spectral_refinement.cpp
   src/registration/dense_map.cpp
+  src/registration/lifted_map.cpp
   src/registration/sgsoft_registration.cpp
   src/descriptors/laplacian.cpp
   src/descriptors/spectral_descriptors.cpp
@@ -59,7 +61,7 @@ add_library(pcl_sgsoft SHARED
   src/synth/human_template.cpp
 )
 add_library(pcl_sgsoft::pcl_sgsoft ALIAS pcl_sgsoft)
-sgsoft_cgal_sources(src/mesh/cgal_conversions.cpp src/synth/augmentation.cpp src/geodesics/heat_method.cpp)
+sgsoft_cgal_sources(src/mesh/cgal_conversions.cpp src/mesh/working_proxy.cpp src/synth/augmentation.cpp src/geodesics/heat_method.cpp)
 
 target_include_directories(pcl_sgsoft PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -25,6 +25,7 @@ set(SGSOFT_TESTS
   test_map_refinement
   test_bad_input
   test_reliability
+  test_working_proxy
 )
 foreach(name ${SGSOFT_TESTS})
   add_executable(${name} ${name}.cpp)

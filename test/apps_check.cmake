@@ -139,6 +139,30 @@ if(rc OR NOT n EQUAL nv2 OR NOT last STREQUAL "-1")
   message(FATAL_ERROR "--largest-component should keep one line per file vertex, -1 for the dropped ones: ${rc}, ${n} lines, last ${last}")
 endif()
 
+# Shapes above the working resolution are described through a proxy and the map is carried back
+# to every vertex: a note says so, the map keeps one line per file vertex, and the error stays
+# near the direct one (measured: 1.80 direct, 2.05 through 3000-vertex proxies).
+execute_process(COMMAND ${MATCH} ${A} ${B} --working-resolution 3000 --map ${WORK}/proxy.map
+                        --gt ${DATA}/human_a.vts ${DATA}/human_b.vts
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+string(REGEX MATCH "mean geodesic error x100: ([0-9.]+)" found "${out}")
+set(proxy_error ${CMAKE_MATCH_1})
+if(rc OR NOT out MATCHES "note: .*described through a [0-9]+-vertex working proxy" OR NOT found)
+  message(FATAL_ERROR "--working-resolution 3000 should match through proxies with a note, got ${rc}: ${out}${err}")
+endif()
+file(STRINGS ${WORK}/proxy.map proxy_lines)
+list(LENGTH proxy_lines n)
+if(NOT n EQUAL source_vertices OR proxy_error GREATER 3.0)
+  message(FATAL_ERROR "through proxies: ${n} map lines for ${source_vertices} vertices, error ${proxy_error} (at most 3.0)")
+endif()
+execute_process(COMMAND ${MATCH} ${WORK}/two_components.off ${B} --working-resolution 2000 --raw --map ${WORK}/proxy_two.map
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+file(STRINGS ${WORK}/proxy_two.map proxy_two_lines)
+list(LENGTH proxy_two_lines n)
+if(rc OR NOT n EQUAL nv2 OR NOT out MATCHES "2 connected components")
+  message(FATAL_ERROR "a two-component mesh through a proxy (raw map): ${rc}, ${n} lines for ${nv2}: ${out}${err}")
+endif()
+
 # Descriptor files: a shape described once matches as the shape does, without the network, and
 # descriptors of another model are refused.
 execute_process(COMMAND ${DESCRIBE} ${A} -o ${WORK}/a.sgdesc --pcd ${WORK}/a.pcd RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
