@@ -6,6 +6,9 @@ target_link_libraries(sgsoft_app_support PUBLIC pcl_sgsoft CLI11::CLI11)
 foreach(app sgsoft_eval sgsoft_train sgsoft_describe)
   add_executable(${app} ${app}.cpp)
   target_link_libraries(${app} PRIVATE sgsoft_app_support)
+  if(app STREQUAL "sgsoft_train")
+    target_link_libraries(${app} PRIVATE pcl_sgsoft_train) # the only app with LibTorch
+  endif()
   if(app STREQUAL "sgsoft_eval")
     target_link_libraries(${app} PRIVATE pcl_sgsoft_vis) # the error-curve PNG
   endif()
@@ -13,8 +16,12 @@ foreach(app sgsoft_eval sgsoft_train sgsoft_describe)
   install(TARGETS ${app} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endforeach()
 
-# Apps that render link the visualisation library as well.
-foreach(app sgsoft_match sgsoft_transfer_labels)
+# Matching does not draw: sgsoft_match links no rendering library (VTK's start-up is not paid
+# by a match); apps that render link the visualisation library as well.
+add_executable(sgsoft_match sgsoft_match.cpp)
+target_link_libraries(sgsoft_match PRIVATE sgsoft_app_support)
+install(TARGETS sgsoft_match RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(app sgsoft_transfer_labels)
   add_executable(${app} ${app}.cpp)
   target_link_libraries(${app} PRIVATE sgsoft_app_support pcl_sgsoft_vis)
   install(TARGETS ${app} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

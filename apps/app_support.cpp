@@ -10,6 +10,7 @@
 #include <pcl_sgsoft/registration/lifted_map.h>
 
 #include <chrono>
+#include <future>
 #include <memory>
 
 #include <cstdlib>
@@ -38,9 +39,15 @@ matchFiles (const std::string& source_path, const std::string& target_path, cons
             const DenseMapOptions& options, Directions directions, const ShapeLoadOptions& load_options,
             bool accept_descriptor_files)
 {
+  // The two shapes are described side by side (each uses two threads inside, and its steps wait
+  // on each other: together they keep both cores busier). The model is loaded first, once.
+  const auto needsModel = [&] (const std::string& path) { return !(accept_descriptor_files && isDescriptorFile (path)); };
+  if (needsModel (source_path) || needsModel (target_path))
+    model.identity ();
+  auto target = std::async (std::launch::async,
+                            [&] { return describeFile (target_path, model, load_options, accept_descriptor_files); });
   const DescribedFile source = describeFile (source_path, model, load_options, accept_descriptor_files);
-  const DescribedFile target = describeFile (target_path, model, load_options, accept_descriptor_files);
-  return matchDescribed (source, target, model, options, directions);
+  return matchDescribed (source, target.get (), model, options, directions);
 }
 
 namespace {

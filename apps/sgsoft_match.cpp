@@ -17,7 +17,7 @@
 #include <pcl_sgsoft/eval/evaluation.h>
 #include <pcl_sgsoft/eval/geodesic_error.h>
 #include <pcl_sgsoft/mesh/surface_io.h>
-#include <pcl_sgsoft/vis/shape_scene.h>
+#include <pcl_sgsoft/mesh/vertex_colours.h>
 
 #include <pcl/console/print.h>
 

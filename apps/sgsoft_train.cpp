@@ -4,6 +4,8 @@
 // A killed run resumes from its checkpoint directory when started again with the same command.
 // sgsoft_train CONFIG.json --validate MODEL.sgsoft [--per-shape OUT.tsv]: the validation error of a
 // model file on the run's held-back training material (and each validation shape's, as name<TAB>error x100).
+// sgsoft_train --upgrade-model OLD.sgsoft NEW.sgsoft: rewrites a model file of the LibTorch
+// format (version 1) in the current one.
 // sgsoft_train --average OUT.sgsoft A.sgsoft B.sgsoft ...: writes the parameter-wise mean of
 // models of one configuration (checkpoint averaging).
 #include "cli.h"
@@ -79,9 +81,20 @@ main (int argc, char** argv)
       ->needs (validate_option);
   app.add_option ("--average", average, "OUT.sgsoft A.sgsoft B.sgsoft ...: the parameter-wise mean of models")
       ->excludes (config_option);
+  std::vector<std::string> upgrade;
+  app.add_option ("--upgrade-model", upgrade,
+                  "OLD.sgsoft NEW.sgsoft: rewrite a model of the LibTorch format (version 1) in the current format")
+      ->expected (2)
+      ->excludes (config_option);
   return sgsoft_apps::runApp (app, argc, argv, [&] {
     if (!average.empty ())
       return averageModels (average);
+    if (!upgrade.empty ())
+    {
+      const std::string identity = pcl::sgsoft::upgradeModelFile (upgrade[0], upgrade[1]);
+      std::cout << upgrade[1] << ": model " << identity << " (from " << upgrade[0] << ")\n";
+      return;
+    }
     if (config_path.empty ())
       throw std::invalid_argument ("a CONFIG.json is needed (or --average)");
     auto config = pcl::sgsoft::loadTrainConfig (config_path);

@@ -4,6 +4,14 @@
 add_executable(time_pair time_pair.cpp)
 target_link_libraries(time_pair PRIVATE pcl_sgsoft Threads::Threads)
 
+# PCL FPFH matching of a pair, the baseline of scripts/bench_real_inputs.sh.
+add_executable(match_fpfh match_fpfh.cpp)
+target_link_libraries(match_fpfh PRIVATE pcl_sgsoft)
+
+# Recall and cost of the coarse-to-fine search through working proxies against exact search.
+add_executable(lifted_recall lifted_recall.cpp)
+target_link_libraries(lifted_recall PRIVATE pcl_sgsoft)
+
 # Google Benchmark: geodesics against vertex count (needs the test shapes).
 find_package(benchmark REQUIRED)
 if(TARGET sgsoft_test_support)

@@ -12,6 +12,7 @@ add_library(pcl_sgsoft SHARED
   src/mesh/vertex_subset.cpp
   src/mesh/local_triangulation.cpp
   src/mesh/working_proxy.cpp
+  src/mesh/vertex_colours.cpp
   src/geodesics/geodesic_solver.cpp
   src/geodesics/heat_method.cpp
   src/geodesics/graph_geodesics.cpp
@@ -32,16 +33,15 @@ add_library(pcl_sgsoft SHARED
   src/model/shape_inputs.cpp
   src/model/model_config.cpp
   src/model/descriptor_file.cpp
-  src/model/sgsoft_network.cpp
+  src/model/network_tensors.cpp
+  src/model/eigen_network.cpp
   src/model/sgsoft_model.cpp
-  src/model/threading.cpp
   src/field/correspondence_field.cpp
   src/train/training_data.cpp
   src/train/input_cache.cpp
   src/train/mapped_set.cpp
   src/train/synthetic_set.cpp
   src/train/train_config.cpp
-  src/train/trainer.cpp
   src/field/template_parts.cpp
   src/eval/geodesic_error.cpp
   src/eval/benchmark_dataset.cpp
@@ -70,7 +70,7 @@ target_include_directories(pcl_sgsoft SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 target_link_libraries(pcl_sgsoft
   PRIVATE ${CMAKE_DL_LIBS}
   PUBLIC Eigen3::Eigen ${PCL_LIBRARIES}
-  PRIVATE ${TORCH_LIBRARIES} CGAL::CGAL CGAL::Eigen3_support nlohmann_json::nlohmann_json Threads::Threads BLAS::BLAS)
+  PRIVATE CGAL::CGAL CGAL::Eigen3_support nlohmann_json::nlohmann_json Threads::Threads BLAS::BLAS)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(pcl_sgsoft PRIVATE OpenMP::OpenMP_CXX)
 endif()
@@ -79,6 +79,20 @@ target_compile_definitions(pcl_sgsoft PUBLIC EIGEN_HAS_CXX17_OVERALIGN=0)
 target_compile_definitions(pcl_sgsoft PRIVATE SGSOFT_MODELS_DIR="${CMAKE_SOURCE_DIR}/models"
                                               SGSOFT_DEFAULT_MODEL="${SGSOFT_DEFAULT_MODEL}")
 target_compile_options(pcl_sgsoft PRIVATE -Wall -Wextra)
+
+# Training: the only library that links LibTorch. Inference (SGSoftModel::describe) runs the
+# network in Eigen inside pcl_sgsoft, so that programs that only describe and match shapes do
+# not pay LibTorch's start-up (0.65 s and 286 shared libraries on a 2-core machine).
+add_library(pcl_sgsoft_train SHARED
+  src/model/sgsoft_network.cpp
+  src/model/threading.cpp
+  src/train/torch_bridge.cpp
+  src/train/trainer.cpp
+)
+add_library(pcl_sgsoft::pcl_sgsoft_train ALIAS pcl_sgsoft_train)
+target_link_libraries(pcl_sgsoft_train PUBLIC pcl_sgsoft
+  PRIVATE ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json Threads::Threads BLAS::BLAS)
+target_compile_options(pcl_sgsoft_train PRIVATE -Wall -Wextra)
 
 # Rendering (windows and PNG screenshots) in its own library, so that users of the
 # core library do not need VTK's rendering and windowing modules.

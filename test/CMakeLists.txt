@@ -33,6 +33,9 @@ foreach(name ${SGSOFT_TESTS})
   target_compile_definitions(${name} PRIVATE SGSOFT_TEST_MAKEHUMAN_DIR="${SGSOFT_DEFAULT_MAKEHUMAN_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
+# Training, and the check that the Eigen inference path computes what LibTorch's modules do.
+target_link_libraries(test_training PRIVATE pcl_sgsoft_train ${TORCH_LIBRARIES})
+target_include_directories(test_training PRIVATE ${CMAKE_SOURCE_DIR}/pcl_sgsoft/src)
 
 # An independent implementation of the metric, used to check the harness's saved maps.
 add_executable(independent_metric tools/independent_metric.cpp)

@@ -1,15 +1,22 @@
-// Smoke training on a generated dataset: the loss goes down, runs repeat, and a killed run resumes.
+// Smoke training on a generated dataset: the loss goes down, runs repeat, and a killed run resumes;
+// and the Eigen inference path computes what the LibTorch modules do.
 #include "support/test_shapes.h"
 #include "support/tiny_benchmark.h"
 
+#include "model/sgsoft_model_impl.h" // private headers: the check of the inference path
+#include "train/torch_bridge.h"
+
 #include <pcl_sgsoft/model/sgsoft_model.h>
+#include <pcl_sgsoft/model/shape_inputs.h>
 #include <pcl_sgsoft/train/mapped_set.h>
 #include <pcl_sgsoft/train/trainer.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
+#include <random>
 
 using namespace pcl::sgsoft;
 
@@ -333,4 +340,84 @@ TEST (Training, CueDropoutIsChecked)
     {
       EXPECT_NE (std::string (e.what ()).find ("direction_dropout"), std::string::npos) << e.what ();
     }
+}
+
+// ---- the Eigen inference path against LibTorch's modules -------------------------------------
+
+namespace {
+
+/** Descriptors of \a inputs by the LibTorch modules holding \a model's tensors. */
+DescriptorMatrix
+torchDescriptors (const SGSoftModel& model, const ShapeInputs& inputs)
+{
+  SGSoftNetwork network = toTorchNetwork (model);
+  torch::NoGradGuard no_grad;
+  const auto d = network->forward (toTensors (inputs)).descriptors.contiguous ();
+  DescriptorMatrix out (d.size (0), d.size (1));
+  std::memcpy (out.data (), d.data_ptr<float> (), sizeof (float) * static_cast<std::size_t> (d.numel ()));
+  return out;
+}
+
+/** A model whose every tensor is drawn at random (the zero-initialised modules too, so that all
+ * of the network is exercised). */
+std::unique_ptr<SGSoftModel>
+randomisedModel (const ModelConfig& config, std::uint64_t seed)
+{
+  auto owned = std::make_unique<SGSoftModel> (config, seed);
+  SGSoftModel& model = *owned;
+  std::mt19937_64 rng (seed);
+  std::normal_distribution<float> n (0.0f, 0.3f);
+  for (auto& t : model.impl ().tensors)
+    for (float& v : t.values)
+      v = t.name == "input_std" ? 0.5f + std::abs (n (rng)) : v + n (rng) * 0.5f;
+  model.impl ().rebuild ();
+  return owned;
+}
+
+} // namespace
+
+TEST (InferencePath, TensorNamesShapesAndOrderAreLibTorchs)
+{
+  for (bool directions : {false, true})
+  {
+    ModelConfig c = sgsoft_test::smallModelConfig ();
+    c.inputs.centre_directions = c.inputs.seen_directions = directions;
+    const auto ours = networkTensorShapes (c);
+    const auto torchs = torchTensorShapes (c);
+    ASSERT_EQ (ours.size (), torchs.size ());
+    for (std::size_t t = 0; t < ours.size (); ++t)
+    {
+      EXPECT_EQ (ours[t].name, torchs[t].first);
+      EXPECT_EQ (ours[t].shape, torchs[t].second) << ours[t].name;
+    }
+  }
+}
+
+TEST (InferencePath, EigenForwardIsLibTorchsToFloatRounding)
+{
+  const Surface shape = sgsoft_test::makeBumpyShape (900);
+  for (int variant = 0; variant < 3; ++variant)
+  {
+    ModelConfig c = sgsoft_test::smallModelConfig (16, 2);
+    c.inputs.centre_directions = c.inputs.seen_directions = variant >= 1;
+    c.use_grouping = c.use_geodesic_encoding = variant != 2;
+    const auto model_owned = randomisedModel (c, 7 + static_cast<std::uint64_t> (variant));
+    const SGSoftModel& model = *model_owned;
+    const ShapeInputs inputs = computeShapeInputs (shape, c.inputs);
+    const DescriptorMatrix eigen = model.describe (inputs), torch = torchDescriptors (model, inputs);
+    ASSERT_EQ (eigen.rows (), torch.rows ());
+    EXPECT_LT ((eigen - torch).cwiseAbs ().maxCoeff (), 2e-5f) << "variant " << variant;
+  }
+}
+
+TEST (InferencePath, TrainedModelSavesWhatItsModulesLearnt)
+{
+  // A copy into the modules and back is exact, and the identity follows the tensors.
+  const auto model_owned = randomisedModel (sgsoft_test::smallModelConfig (), 3);
+  const SGSoftModel& model = *model_owned;
+  SGSoftNetwork network = toTorchNetwork (model);
+  SGSoftModel back (model.config (), 99);
+  EXPECT_NE (back.identity (), model.identity ());
+  copyTorchNetwork (network, back);
+  EXPECT_EQ (back.identity (), model.identity ());
 }

@@ -34,9 +34,6 @@ zeroOutputMlp (int in, int hidden, int out)
 
 } // namespace
 
-const char* const kCentreDirectionModules[4] = {"direction_bias_mlp.", "direction_token_mlp.", "seen_bias_mlp.",
-                                                "seen_token_mlp."};
-
 InputTensors
 toTensors (const ShapeInputs& in)
 {

@@ -1,5 +1,8 @@
-// The SGSoft network as LibTorch modules. Private to the library: torch stays out of public headers.
+// The SGSoft network as LibTorch modules, for training (pcl_sgsoft_train); inference runs the
+// same network in Eigen (eigen_network.h). Private: torch stays out of public headers.
 #pragma once
+
+#include "network_tensors.h"
 
 #include <pcl_sgsoft/model/model_config.h>
 
@@ -68,10 +71,6 @@ struct SGSoftNetworkImpl : torch::nn::Module
   torch::nn::Sequential seen_bias_mlp{nullptr}, seen_token_mlp{nullptr};
 };
 TORCH_MODULE (SGSoftNetwork);
-
-/** Names of the parameters that only models with centre directions have (prefixes): the
- * directions' own, then the seen directions'. A model may gain them (copyParametersFrom). */
-extern const char* const kCentreDirectionModules[4];
 
 } // namespace sgsoft
 } // namespace pcl

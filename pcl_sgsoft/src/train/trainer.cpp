@@ -1,6 +1,7 @@
-#include "../model/sgsoft_model_impl.h"
+#include "torch_bridge.h"
 #include <pcl_sgsoft/atomic_file.h>
 #include "../model/threading.h"
+#include "../blas_threads.h"
 
 #include <pcl_sgsoft/descriptors/descriptor_matching.h>
 #include <pcl_sgsoft/train/mapped_set.h>
@@ -295,7 +296,7 @@ resumeFrom (const fs::path& checkpoint, SGSoftNetwork& net, torch::optim::AdamW&
 /** Written to a temporary name and renamed, so a kill never leaves half a checkpoint. */
 void
 saveCheckpoint (const fs::path& checkpoint, int step, SGSoftNetwork& net, torch::optim::AdamW& optimizer,
-                const SGSoftModel& model)
+                SGSoftModel& model)
 {
   torch::serialize::OutputArchive archive, net_archive, opt_archive;
   net->save (net_archive);
@@ -304,12 +305,14 @@ saveCheckpoint (const fs::path& checkpoint, int step, SGSoftNetwork& net, torch:
   archive.write ("optimizer", opt_archive);
   archive.write ("step", c10::IValue (static_cast<int64_t> (step)));
   replaceFileAtomically (checkpoint.string (), [&] (const std::string& temporary) { archive.save_to (temporary); });
+  copyTorchNetwork (net, model);
   model.save ((checkpoint.parent_path () / "latest.sgsoft").string ());
 }
 
 void
-saveSnapshot (const TrainConfig& c, int step, const SGSoftModel& model)
+saveSnapshot (const TrainConfig& c, int step, SGSoftNetwork& net, SGSoftModel& model)
 {
+  copyTorchNetwork (net, model);
   const fs::path dir = fs::path (c.checkpoint_dir) / "snapshots";
   fs::create_directories (dir);
   char name[32];
@@ -474,10 +477,21 @@ trainModel (const TrainConfig& c, bool restart)
   const InputTensors tmpl_t = toTensors (data.tmpl.inputs);
   const TemplateTensors tt = templateTensors (data.tmpl);
 
-  SGSoftModel model (c.model, c.seed);
-  auto& net = model.impl ().network;
+  // The network starts from LibTorch's own draw for the seed, as it always has; the model
+  // (what is saved and what inference runs) takes its tensors at every save.
+  static const bool threads_set = [] {
+    configureThreads (availableCores ());
+    return true;
+  }();
+  (void) threads_set;
+  torch::manual_seed (c.seed);
+  SGSoftNetwork net (c.model);
+  SGSoftModel model (c.model);
   if (!c.init_model.empty ())
+  {
     startFrom (c.init_model, model);
+    net = toTorchNetwork (model);
+  }
   else
     standardiseInputs (net, train_t);
   torch::optim::AdamW optimizer (net->parameters (), torch::optim::AdamWOptions (c.lr).weight_decay (c.weight_decay));
@@ -516,7 +530,7 @@ trainModel (const TrainConfig& c, bool restart)
     if (step % c.checkpoint_every == 0 || step == last_step)
       saveCheckpoint (checkpoint, step, net, optimizer, model);
     if (c.snapshot_every > 0 && step % c.snapshot_every == 0)
-      saveSnapshot (c, step, model);
+      saveSnapshot (c, step, net, model);
     if (!data.val.empty () && (step % c.validate_every == 0 || step == last_step))
       result.validation_error = validateAndReport (net, val_t, data, tmpl_t);
   }
@@ -524,6 +538,7 @@ trainModel (const TrainConfig& c, bool restart)
   result.steps = step;
   result.seconds = std::chrono::duration<double> (Clock::now () - start).count ();
   model.metadata = runMetadata (c, data.tmpl, step, result);
+  copyTorchNetwork (net, model);
   model.save (c.output);
   result.model_path = c.output;
   return result;
@@ -543,7 +558,8 @@ validateModel (const TrainConfig& c, SGSoftModel& model, std::vector<std::pair<s
   std::vector<InputTensors> val_t;
   for (const auto& s : val)
     val_t.push_back (toTensors (s.inputs));
-  return validate (model.impl ().network, val_t, val, toTensors (tmpl.inputs), tmpl, per_shape);
+  SGSoftNetwork net = toTorchNetwork (model);
+  return validate (net, val_t, val, toTensors (tmpl.inputs), tmpl, per_shape);
 }
 
 } // namespace sgsoft

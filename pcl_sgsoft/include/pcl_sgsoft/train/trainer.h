@@ -3,6 +3,7 @@
  * \brief Trains an SGSoft model from a TrainConfig, with checkpoints and resume.
  */
 #pragma once
+// Implemented in pcl_sgsoft_train (the library that links LibTorch).
 
 #include <pcl_sgsoft/train/train_config.h>
 
@@ -37,6 +38,13 @@ class SGSoftModel;
 double
 validateModel (const TrainConfig& config, SGSoftModel& model,
                std::vector<std::pair<std::string, double>>* per_shape = nullptr);
+
+/** \brief Rewrites a model file of the LibTorch format (format version 1, before the library
+ * ran the network without LibTorch) at \a in in the current format at \a out, and returns the
+ * model's identity (SGSoftModel::identity(), the same in both formats).
+ * \throws ModelError naming the file. */
+std::string
+upgradeModelFile (const std::string& in, const std::string& out);
 
 } // namespace sgsoft
 } // namespace pcl

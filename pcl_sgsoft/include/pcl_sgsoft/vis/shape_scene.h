@@ -7,6 +7,8 @@
  */
 #pragma once
 
+#include <pcl_sgsoft/mesh/vertex_colours.h>
+
 #include <pcl_sgsoft/mesh/surface.h>
 
 #include <Eigen/Core>
@@ -17,7 +19,6 @@
 namespace pcl {
 namespace sgsoft {
 
-using VertexColours = Eigen::Matrix<unsigned char, Eigen::Dynamic, 3, Eigen::RowMajor>;
 
 /** \brief One shape of a scene: drawn as a shaded mesh, or as points when it has no faces. */
 struct SceneShape
@@ -58,15 +59,6 @@ showScene (const std::vector<SceneShape>& shapes, const std::vector<SceneLine>& 
  * (row-major, left to right, top to bottom) with a gap of \a gap heights between cells. */
 void
 layoutGrid (std::vector<SceneShape>& shapes, int columns, double gap = 0.15);
-
-/** \brief Colours that vary smoothly over a shape: its normalised, PCA-aligned coordinates as RGB.
- * Transferring them through a map shows where each point went. */
-VertexColours
-coordinateColours (const Surface& surface);
-
-/** \brief Heat-map colours (blue = 0 .. red = \a max_value) for per-vertex values. */
-VertexColours
-heatColours (const std::vector<double>& values, double max_value);
 
 /** \brief True when an X display is available for rendering. */
 bool
