@@ -80,7 +80,16 @@ void
 setThreadLimit (int threads)
 {
   thread_cap.store (std::max (0, threads));
-  Eigen::setNbThreads (availableCores ());
+}
+
+void
+keepEigenOnOneThread ()
+{
+  static const bool once = [] {
+    Eigen::setNbThreads (1);
+    return true;
+  }();
+  (void) once;
 }
 
 int

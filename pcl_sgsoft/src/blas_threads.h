@@ -42,5 +42,12 @@ private:
 int
 availableCores ();
 
+/** Sets Eigen's own (OpenMP) products to one thread for the rest of the process, once. The
+ * library's parallel work runs on threads of its own (two shapes side by side, the steps of one
+ * shape, parallelChunks()); Eigen's OpenMP workers would spin beside them: measured on 2 cores,
+ * over a quarter of describing a 5k shape was OpenMP waiting. Called when a model is made. */
+void
+keepEigenOnOneThread ();
+
 } // namespace sgsoft
 } // namespace pcl

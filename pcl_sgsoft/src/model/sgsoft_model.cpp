@@ -1,26 +1,27 @@
 #include "sgsoft_model_impl.h"
+
 #include <pcl_sgsoft/atomic_file.h>
 
 #include "../binary_io.h"
-#include "threading.h"
 #include "../blas_threads.h"
 
+#include <nlohmann/json.hpp>
+
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace pcl {
 namespace sgsoft {
 namespace {
 
+// The model file: 8 magic bytes, the length of a JSON header (uint64), the header (format,
+// version, configuration, metadata, and each tensor's name and shape), the tensors' float32
+// values in the header's order, and a 64-bit FNV-1a checksum of everything before it.
+// Little-endian, as every machine this library builds on.
+constexpr char kMagic[8] = {'S', 'G', 'M', 'O', 'D', 'E', 'L', '2'};
 const char* kFormatName = "pcl_sgsoft-model";
-
-std::string
-readString (torch::serialize::InputArchive& archive, const std::string& key)
-{
-  c10::IValue v;
-  archive.read (key, v);
-  return v.toStringRef ();
-}
 
 /** Whether models of configurations \a a and \a b have the same tensors: they may differ in
  * whether the odd local-frame moments are kept (LocalFrameOptions::odd_moments), which changes
@@ -56,17 +57,55 @@ isCentreDirectionTensor (const std::string& name)
   return false;
 }
 
+std::string
+readWholeFile (const std::string& path)
+{
+  std::ifstream in (path, std::ios::binary);
+  if (!in)
+    throw ModelError (path + ": cannot open model file");
+  std::ostringstream s;
+  s << in.rdbuf ();
+  return s.str ();
+}
+
+/** The tensors a file's header lists, checked against the configuration's, with their values. */
+std::vector<NamedTensor>
+readTensors (const std::string& path, const nlohmann::json& listed, const ModelConfig& config, const std::string& bytes,
+             std::size_t at, std::size_t end)
+{
+  std::vector<NamedTensor> tensors = networkTensorShapes (config);
+  if (!listed.is_array () || listed.size () != tensors.size ())
+    throw ModelError (path + ": network parameters missing or of the wrong shape for its configuration");
+  for (std::size_t t = 0; t < tensors.size (); ++t)
+  {
+    const auto& entry = listed[t];
+    if (!entry.is_object () || entry.value ("name", std::string ()) != tensors[t].name ||
+        entry.value ("shape", std::vector<long> ()) != tensors[t].shape)
+      throw ModelError (path + ": network parameters missing or of the wrong shape for its configuration (at " +
+                        tensors[t].name + ")");
+    const auto bytes_needed = static_cast<std::size_t> (tensors[t].size ()) * sizeof (float);
+    if (end - at < bytes_needed)
+      throw ModelError (path + ": truncated model file");
+    tensors[t].values.resize (static_cast<std::size_t> (tensors[t].size ()));
+    if (bytes_needed > 0)
+      std::memcpy (tensors[t].values.data (), bytes.data () + at, bytes_needed);
+    at += bytes_needed;
+  }
+  if (at != end)
+    throw ModelError (path + ": model file has " + std::to_string (end - at) + " bytes after its tensors");
+  for (const auto& t : tensors)
+    for (float v : t.values)
+      if (!std::isfinite (v))
+        throw ModelError (path + ": tensor " + t.name + " holds a non-finite value");
+  return tensors;
+}
+
 } // namespace
 
 SGSoftModel::SGSoftModel (const ModelConfig& config, std::uint64_t seed)
+    : impl_ (new Impl (config, initialNetworkTensors (config, seed)))
 {
-  torch::manual_seed (seed);
-  static const bool threads_set = [] {
-    configureThreads (availableCores ());
-    return true;
-  }();
-  (void) threads_set;
-  impl_.reset (new Impl (config));
+  keepEigenOnOneThread ();
 }
 
 SGSoftModel::~SGSoftModel () = default;
@@ -81,45 +120,42 @@ long
 SGSoftModel::parameterCount () const
 {
   long n = 0;
-  for (const auto& p : impl_->network->parameters ())
-    n += p.numel ();
+  for (const auto& t : impl_->tensors)
+    if (t.name != "input_mean" && t.name != "input_std") // buffers, not parameters
+      n += t.size ();
   return n;
 }
 
 void
 SGSoftModel::save (const std::string& path) const
 {
-  torch::serialize::OutputArchive archive;
-  archive.write ("format", c10::IValue (std::string (kFormatName)));
-  archive.write ("version", c10::IValue (static_cast<int64_t> (kFormatVersion)));
-  archive.write ("config", c10::IValue (modelConfigToJson (impl_->config)));
-  archive.write ("metadata", c10::IValue (metadata));
-  torch::serialize::OutputArchive net;
-  impl_->network->save (net);
-  archive.write ("network", net);
+  nlohmann::json listed = nlohmann::json::array ();
+  for (const auto& t : impl_->tensors)
+    listed.push_back ({{"name", t.name}, {"shape", t.shape}});
+  const nlohmann::json header{{"format", kFormatName},
+                              {"version", kFormatVersion},
+                              {"config", modelConfigToJson (impl_->config)},
+                              {"metadata", metadata},
+                              {"tensors", listed}};
+  const std::string text = header.dump ();
+  std::string bytes (kMagic, sizeof kMagic);
+  const std::uint64_t length = text.size ();
+  bytes.append (reinterpret_cast<const char*> (&length), sizeof length);
+  bytes += text;
+  for (const auto& t : impl_->tensors)
+    bytes.append (reinterpret_cast<const char*> (t.values.data ()), t.values.size () * sizeof (float));
+  const std::uint64_t checksum = fnv1a (bytes);
+  bytes.append (reinterpret_cast<const char*> (&checksum), sizeof checksum);
   try
   {
-    replaceFileAtomically (path, [&] (const std::string& temporary) { archive.save_to (temporary); });
+    writeFileAtomically (path, [&] (std::ostream& out) { out.write (bytes.data (), static_cast<std::streamsize> (bytes.size ())); },
+                         true);
   }
   catch (const std::exception& e)
   {
     throw ModelError (path + ": cannot write model (" + e.what () + ")");
   }
 }
-
-namespace {
-
-/** Parameters and buffers (the input standardisation) alike, by name. */
-torch::OrderedDict<std::string, torch::Tensor>
-tensorsOf (const SGSoftNetwork& network)
-{
-  auto all = network->named_parameters (true);
-  for (const auto& b : network->named_buffers (true))
-    all.insert (b.key (), b.value ());
-  return all;
-}
-
-} // namespace
 
 SGSoftModel::Ptr
 SGSoftModel::average (const std::vector<ConstPtr>& models)
@@ -130,17 +166,18 @@ SGSoftModel::average (const std::vector<ConstPtr>& models)
     if (!sameTensors (models.front ()->config (), m->config ()))
       throw ModelError ("average: the models have different configurations");
   auto out = std::make_shared<SGSoftModel> (models.front ()->config ());
-  torch::NoGradGuard no_grad;
-  std::vector<torch::OrderedDict<std::string, torch::Tensor>> sources;
-  for (const auto& m : models)
-    sources.push_back (tensorsOf (m->impl_->network));
-  for (auto& item : tensorsOf (out->impl_->network))
+  for (std::size_t t = 0; t < out->impl_->tensors.size (); ++t)
   {
-    auto sum = torch::zeros_like (item.value (), torch::kDouble);
-    for (const auto& source : sources)
-      sum += source[item.key ()].to (torch::kDouble);
-    item.value ().copy_ ((sum / static_cast<double> (models.size ())).to (item.value ().dtype ()));
+    auto& values = out->impl_->tensors[t].values;
+    for (std::size_t i = 0; i < values.size (); ++i)
+    {
+      double sum = 0;
+      for (const auto& m : models)
+        sum += m->impl_->tensors[t].values[i];
+      values[i] = static_cast<float> (sum / static_cast<double> (models.size ()));
+    }
   }
+  out->impl_->rebuild ();
   return out;
 }
 
@@ -149,13 +186,18 @@ SGSoftModel::copyParametersFrom (const SGSoftModel& other)
 {
   if (!canContinue (config (), other.config ()))
     throw ModelError ("copyParametersFrom: the models have different configurations");
-  torch::NoGradGuard no_grad;
-  const auto source = tensorsOf (other.impl_->network);
-  for (auto& item : tensorsOf (impl_->network))
-    if (const auto* from = source.find (item.key ()))
-      item.value ().copy_ (*from);
-    else if (!isCentreDirectionTensor (item.key ()))
-      throw ModelError ("copyParametersFrom: the source model has no tensor " + item.key ());
+  for (auto& t : impl_->tensors)
+  {
+    const NamedTensor* from = nullptr;
+    for (const auto& o : other.impl_->tensors)
+      if (o.name == t.name)
+        from = &o;
+    if (from)
+      t.values = from->values;
+    else if (!isCentreDirectionTensor (t.name))
+      throw ModelError ("copyParametersFrom: the source model has no tensor " + t.name);
+  }
+  impl_->rebuild ();
 }
 
 SGSoftModel::Ptr
@@ -163,36 +205,43 @@ SGSoftModel::load (const std::string& path)
 {
   if (!std::filesystem::exists (path))
     throw ModelError (path + ": model file not found");
-  torch::serialize::InputArchive archive;
-  try
-  {
-    archive.load_from (path);
-  }
-  catch (const std::exception&)
-  {
-    throw ModelError (path + ": not a readable model file (truncated or corrupt)");
-  }
-  std::string format;
-  int64_t version = -1;
+  const std::string bytes = readWholeFile (path);
+  if (bytes.compare (0, 4, "PK\x03\x04") == 0)
+    throw ModelError (path + ": a model in the old LibTorch format (version 1); convert it with "
+                             "'sgsoft_train --upgrade-model " + path + " NEW.sgsoft'");
+  constexpr std::size_t kFixed = sizeof kMagic + 2 * sizeof (std::uint64_t);
+  if (bytes.size () < kFixed || bytes.compare (0, sizeof kMagic, kMagic, sizeof kMagic) != 0)
+    throw ModelError (path + ": not a pcl_sgsoft model (truncated or corrupt)");
+  std::uint64_t checksum = 0, length = 0;
+  std::memcpy (&checksum, bytes.data () + bytes.size () - sizeof checksum, sizeof checksum);
+  if (checksum != fnv1a (bytes.data (), bytes.size () - sizeof checksum))
+    throw ModelError (path + ": not a readable model file (truncated or corrupt: checksum mismatch)");
+  std::memcpy (&length, bytes.data () + sizeof kMagic, sizeof length);
+  const std::size_t end = bytes.size () - sizeof checksum, header_start = sizeof kMagic + sizeof length;
+  if (length > end - header_start)
+    throw ModelError (path + ": not a readable model file (header length past the end)");
+  nlohmann::json header;
   std::string config_json, metadata;
   try
   {
-    format = readString (archive, "format");
-    c10::IValue v;
-    archive.read ("version", v);
-    version = v.toInt ();
-    config_json = readString (archive, "config");
-    metadata = readString (archive, "metadata");
+    header = nlohmann::json::parse (bytes.substr (header_start, static_cast<std::size_t> (length)));
+    if (header.value ("format", std::string ()) != kFormatName)
+      throw ModelError (path + ": not a pcl_sgsoft model (format '" + header.value ("format", std::string ()) + "')");
+    const int version = header.value ("version", -1);
+    if (version != kFormatVersion)
+      throw ModelError (path + ": model format version " + std::to_string (version) + ", this library reads version " +
+                        std::to_string (kFormatVersion));
+    config_json = header.at ("config").get<std::string> ();
+    metadata = header.at ("metadata").get<std::string> ();
+  }
+  catch (const ModelError&)
+  {
+    throw;
   }
   catch (const std::exception&)
   {
     throw ModelError (path + ": not a pcl_sgsoft model (missing format, version or configuration)");
   }
-  if (format != kFormatName)
-    throw ModelError (path + ": not a pcl_sgsoft model (format '" + format + "')");
-  if (version != kFormatVersion)
-    throw ModelError (path + ": model format version " + std::to_string (version) + ", this library reads version " +
-                      std::to_string (kFormatVersion));
   ModelConfig config;
   try
   {
@@ -202,31 +251,32 @@ SGSoftModel::load (const std::string& path)
   {
     throw ModelError (path + ": " + e.what ());
   }
+  auto tensors = readTensors (path, header.value ("tensors", nlohmann::json ()), config, bytes,
+                              header_start + static_cast<std::size_t> (length), end);
   auto model = std::make_shared<SGSoftModel> (config);
-  model->metadata = metadata;
+  model->impl_->tensors = std::move (tensors);
   try
   {
-    torch::serialize::InputArchive net;
-    archive.read ("network", net);
-    model->impl_->network->load (net);
+    model->impl_->rebuild ();
   }
-  catch (const std::exception&)
+  catch (const std::exception& e)
   {
-    throw ModelError (path + ": network parameters missing or of the wrong shape for its configuration");
+    throw ModelError (path + ": " + e.what ());
   }
-  model->impl_->network->eval ();
+  model->metadata = metadata;
   return model;
 }
 
 std::string
 SGSoftModel::identity () const
 {
+  // Configuration, then each tensor's name and bytes in order: the same fingerprint as the
+  // LibTorch-format models had, so descriptor files written with them stay valid.
   std::uint64_t h = fnv1a (modelConfigToJson (impl_->config));
-  for (const auto& item : tensorsOf (impl_->network))
+  for (const auto& t : impl_->tensors)
   {
-    h = fnv1a (item.key (), h);
-    const auto t = item.value ().contiguous ().to (torch::kCPU);
-    h = fnv1a (static_cast<const char*> (t.data_ptr ()), static_cast<std::size_t> (t.numel () * t.element_size ()), h);
+    h = fnv1a (t.name, h);
+    h = fnv1a (reinterpret_cast<const char*> (t.values.data ()), t.values.size () * sizeof (float), h);
   }
   char hex[17];
   std::snprintf (hex, sizeof hex, "%016llx", static_cast<unsigned long long> (h));
@@ -253,11 +303,15 @@ SGSoftModel::describe (const ShapeInputs& inputs) const
   // A NaN never leaves describe(): non-finite inputs or outputs are an error instead.
   if (!inputs.features.allFinite ())
     throw ModelError ("shape inputs are not all finite (a degenerate surface?)");
-  torch::NoGradGuard no_grad;
-  const auto out = impl_->network->forward (toTensors (inputs));
-  const auto d = out.descriptors.contiguous ();
-  DescriptorMatrix result (d.size (0), d.size (1));
-  std::memcpy (result.data (), d.data_ptr<float> (), sizeof (float) * static_cast<std::size_t> (d.numel ()));
+  DescriptorMatrix result;
+  try
+  {
+    result = impl_->network->describe (inputs);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw ModelError (e.what ());
+  }
   if (!result.allFinite ())
     throw ModelError ("the network gave non-finite descriptors for these inputs");
   return result;
