@@ -36,14 +36,18 @@ generate coarse --remesh 0.0168
 generate cloud --remesh 0.004 --points 1000000
 generate cloud5k --remesh 0.004 --points 5000
 
+limit=900 # seconds any one process may take; PCL FPFH at full resolution gets $fpfh_limit
+fpfh_limit=${FPFH_LIMIT:-300}
 timed() { # label, command...: "seconds peak-MB" of the whole process (stdout kept in LABEL.log)
   local label=$1; shift
-  if /usr/bin/time -f "%e %M" -o "$work/$label.time" timeout 900 "$@" > "$work/$label.log" 2>&1; then
+  if /usr/bin/time -f "%e %M" -o "$work/$label.time" timeout "$limit" "$@" > "$work/$label.log" 2>&1; then
     awk '{ printf "%.2f s, %.0f MB", $1, $2 / 1024 }' "$work/$label.time"
   else
-    echo "did not finish (see $work/$label.log)"
+    echo "stopped after $limit s"
+    echo "$limit 0" > "$work/$label.time"
   fi
 }
+timed_fpfh() { local saved=$limit; limit=$fpfh_limit; timed "$@"; limit=$saved; }
 error_of() { grep -o 'mean geodesic error x100: [0-9.]*' "$work/$1.log" | awk '{ print $5 }'; }
 split_of() { grep '^time:' "$work/$1.log" | sed 's/^time: //'; }
 
@@ -56,7 +60,10 @@ row() { # label, sgsoft label, fpfh label
   local s f
   s=$(awk '{ print $1 }' "$work/$2.time" 2>/dev/null || echo nan)
   f=$(awk '{ print $1 }' "$work/$3.time" 2>/dev/null || echo nan)
-  log "| $1 | $4 | $5 | $(awk -v s="$s" -v f="$f" 'BEGIN { if (f > 0) printf "%.2fx", s / f; else print "n/a" }') |"
+  local ratio
+  ratio=$(awk -v s="$s" -v f="$f" 'BEGIN { if (f > 0) printf "%.2fx", s / f; else print "n/a" }')
+  case "$5" in stopped*) ratio="below $(awk -v s="$s" -v f="$f" 'BEGIN { printf "%.2fx", s / f }')" ;; esac
+  log "| $1 | $4 | $5 | $ratio |"
 }
 help=$(timed help $bin/sgsoft_match --help)
 m5=$(timed match_5k $bin/sgsoft_match $pair_5k --map "$work/5k.map")
@@ -74,12 +81,12 @@ describe=$(timed describe_5k $bin/sgsoft_describe "$faust/tr_reg_080.off" -o "$w
 
 fine="$work/fine/human_0000.off $work/fine/human_0001.off"
 m100=$(timed match_100k $bin/sgsoft_match $fine --map "$work/100k.map")
-f100=$(timed fpfh_100k $bench/match_fpfh $fine --map "$work/100k_fpfh.map")
+f100=$(timed_fpfh fpfh_100k $bench/match_fpfh $fine --map "$work/100k_fpfh.map")
 row "~100k-vertex pair ($(sed -n 2p "$work/fine/human_0000.off" | cut -d' ' -f1), $(sed -n 2p "$work/fine/human_0001.off" | cut -d' ' -f1))" \
   match_100k fpfh_100k "$m100" "$f100"
 cloud="$work/cloud/human_0000.ply $work/cloud/human_0001.ply"
 m1m=$(timed match_1m $bin/sgsoft_match $cloud --map "$work/1m.map")
-f1m=$(timed fpfh_1m $bench/match_fpfh $cloud --map "$work/1m_fpfh.map")
+f1m=$(timed_fpfh fpfh_1m $bench/match_fpfh $cloud --map "$work/1m_fpfh.map")
 row "1M-point cloud pair" match_1m fpfh_1m "$m1m" "$f1m"
 log ""
 log "sgsoft_match --help: $help"
