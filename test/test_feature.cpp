@@ -48,6 +48,34 @@ TEST (SGSoftFeatureEstimation, MeshDescriptorsMatchTheModelAndIndicesSelectRows)
     EXPECT_NEAR (some[1].descriptor[k], all[500].descriptor[k], 1e-5f);
 }
 
+TEST (SGSoftFeatureEstimation, LargeSurfacesGoThroughAWorkingProxy)
+{
+  const Surface s = sgsoft_test::makeBumpyShape (6000);
+  const pcl::PolygonMesh mesh = toPolygonMesh (s);
+  pcl::SGSoftFeatureEstimation<pcl::PointXYZ> est;
+  est.setModel (smallModel ());
+  est.setInputMesh (mesh);
+  est.setWorkingResolution (1500);
+  pcl::PointCloud<pcl::SGSoftSignature64> features;
+  est.compute (features);
+  ASSERT_EQ (features.size (), static_cast<std::size_t> (s.numVertices ()));
+  ASSERT_TRUE (est.getWorkingProxy ());
+  const auto& proxy = *est.getWorkingProxy ();
+  EXPECT_LT (proxy.surface.numVertices (), 2000);
+  // Every vertex has a unit descriptor, the proxy's blended, and the basis is the proxy's.
+  for (const auto& f : features)
+    ASSERT_NEAR (Eigen::Map<const Eigen::VectorXf> (f.descriptor, 64).norm (), 1.0f, 1e-4f);
+  EXPECT_EQ (est.getSpectralBasis ().vectors.rows (), proxy.surface.numVertices ());
+  const DescriptorMatrix at_proxy = smallModel ()->describe (proxy.surface);
+  const DescriptorMatrix lifted = liftRows (proxy, at_proxy, true);
+  EXPECT_LT ((lifted - est.getSurfaceDescriptors ()).cwiseAbs ().maxCoeff (), 1e-4f);
+  // At or below the working resolution nothing changes.
+  est.setWorkingResolution (0);
+  est.compute (features);
+  EXPECT_FALSE (est.getWorkingProxy ());
+  EXPECT_EQ (est.getSpectralBasis ().vectors.rows (), s.numVertices ());
+}
+
 TEST (SGSoftFeatureEstimation, RotatedInputGivesTheSameDescriptors)
 {
   const Surface s = sgsoft_test::makeBumpyShape (1200);

@@ -213,4 +213,7 @@ TEST (LiftedMap, SmallShapeAgainstAProxiedOne)
   // Against exact search over every small-shape vertex, the coarse-to-fine search agrees almost always.
   EXPECT_GT (liftedSearchRecall (b, s, lifted.index, 1000), 0.95);
   EXPECT_THROW (liftedMap (b, s, std::vector<int> (3, 0)), std::invalid_argument);
+  const std::vector<int> outside (static_cast<std::size_t> (pb.surface.numVertices ()), small.numVertices ());
+  EXPECT_THROW (liftedMap (b, s, outside), std::invalid_argument);
+  EXPECT_THROW (liftedMapByPosition (b, s, outside), std::invalid_argument);
 }

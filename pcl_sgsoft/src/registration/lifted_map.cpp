@@ -71,6 +71,20 @@ nearestOwnerOf (const WorkingProxy& proxy, int q)
   return std::max (best, 0);
 }
 
+/** A proxy map has one target proxy vertex for each source proxy vertex. */
+void
+checkProxyMap (const char* who, const WorkingProxy& source, const WorkingProxy& target, const std::vector<int>& proxy_map)
+{
+  if (static_cast<int> (proxy_map.size ()) != source.surface.numVertices ())
+    throw std::invalid_argument (std::string (who) + ": the proxy map has " + std::to_string (proxy_map.size ()) +
+                                 " entries for a source proxy of " + std::to_string (source.surface.numVertices ()) +
+                                 " vertices");
+  for (int q : proxy_map)
+    if (q < 0 || q >= target.surface.numVertices ())
+      throw std::invalid_argument (std::string (who) + ": the proxy map names target proxy vertex " + std::to_string (q) +
+                                   " of " + std::to_string (target.surface.numVertices ()));
+}
+
 void
 checkShape (const LiftedShape& s, const char* which)
 {
@@ -92,9 +106,7 @@ liftedMap (const LiftedShape& source, const LiftedShape& target, const std::vect
     throw std::invalid_argument ("liftedMap: descriptor sizes differ");
   const WorkingProxy& sp = *source.proxy;
   const WorkingProxy& tp = *target.proxy;
-  if (static_cast<int> (proxy_map.size ()) != sp.surface.numVertices ())
-    throw std::invalid_argument ("liftedMap: the proxy map has " + std::to_string (proxy_map.size ()) +
-                                 " entries for a source proxy of " + std::to_string (sp.surface.numVertices ()) + " vertices");
+  checkProxyMap ("liftedMap", sp, tp, proxy_map);
   const auto source_owned = ownedVertices (sp);
   const auto target_owned = ownedVertices (tp);
 
@@ -161,9 +173,7 @@ liftedMapByPosition (const LiftedShape& source, const LiftedShape& target, const
     throw std::invalid_argument ("liftedMapByPosition: needs both proxies and the target surface");
   const WorkingProxy& sp = *source.proxy;
   const WorkingProxy& tp = *target.proxy;
-  if (static_cast<int> (proxy_map.size ()) != sp.surface.numVertices ())
-    throw std::invalid_argument ("liftedMapByPosition: the proxy map has " + std::to_string (proxy_map.size ()) +
-                                 " entries for a source proxy of " + std::to_string (sp.surface.numVertices ()) + " vertices");
+  checkProxyMap ("liftedMapByPosition", sp, tp, proxy_map);
   if (target.surface->numVertices () != tp.originalVertices ())
     throw std::invalid_argument ("liftedMapByPosition: the target surface is not the one its proxy was built from");
   const auto target_owned = ownedVertices (tp);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <pcl_sgsoft/descriptors/laplacian.h>
+#include <pcl_sgsoft/mesh/working_proxy.h>
 #include <pcl_sgsoft/model/sgsoft_model.h>
 #include <pcl_sgsoft/point_types.h>
 
@@ -25,6 +26,9 @@ namespace pcl {
  * setIndices selects the points described, always computed with the whole surface.
  * Input points that are not surface vertices take the descriptor of their nearest vertex.
  * The descriptors do not depend on the position, orientation or scale of the input.
+ * A search surface larger than the working resolution (setWorkingResolution(), 8000 vertices by
+ * default) is described through a simplified proxy (sgsoft::buildWorkingProxy()) and the
+ * descriptors carried back to every vertex; its spectral basis is then the proxy's.
  */
 template <typename PointInT, typename PointOutT = pcl::SGSoftSignature64>
 class SGSoftFeatureEstimation : public Feature<PointInT, PointOutT>
@@ -63,6 +67,23 @@ public:
   void
   setInputMesh (const pcl::PolygonMesh& mesh);
 
+  /** \brief Search surfaces with more vertices than this are described through a working proxy
+   * of this many vertices (0: always at full resolution, however large). */
+  void
+  setWorkingResolution (int vertices)
+  {
+    working_.vertices = vertices;
+  }
+
+  /** \brief The working proxy of the last compute(), or null when the surface was described as it
+   * is. With a proxy, getSpectralBasis() has one row per proxy vertex: refine the map between the
+   * proxies and carry it to full resolution with sgsoft::liftedMapByPosition(). */
+  const std::shared_ptr<const sgsoft::WorkingProxy>&
+  getWorkingProxy () const
+  {
+    return proxy_;
+  }
+
   /** \brief Descriptors of every search-surface vertex from the last compute(), one row each. */
   const sgsoft::DescriptorMatrix&
   getSurfaceDescriptors () const
@@ -71,8 +92,9 @@ public:
   }
 
   /** \brief Laplacian eigenpairs of the search surface from the last compute() (those the
-   * network's spectral inputs come from), one row per search-surface vertex: for map refinement
-   * (CorrespondenceEstimationSGSoft::setSourceBasis, sgsoft::zoomOut). */
+   * network's spectral inputs come from), one row per search-surface vertex (per proxy vertex when
+   * getWorkingProxy() is set): for map refinement (CorrespondenceEstimationSGSoft::setSourceBasis,
+   * sgsoft::zoomOut). */
   const sgsoft::Eigenpairs&
   getSpectralBasis () const
   {
@@ -92,6 +114,8 @@ private:
   typename PointCloudIn::Ptr mesh_cloud_;
   sgsoft::DescriptorMatrix surface_descriptors_;
   sgsoft::Eigenpairs spectral_basis_;
+  sgsoft::WorkingResolutionOptions working_;
+  std::shared_ptr<const sgsoft::WorkingProxy> proxy_;
 };
 
 } // namespace pcl

@@ -74,9 +74,24 @@ SGSoftFeatureEstimation<PointInT, PointOutT>::computeFeature (PointCloudOut& out
   sgsoft::Surface surface = polygons_.empty () ? sgsoft::fromPointCloud (*this->surface_, "search surface")
                                                : sgsoft::fromPointCloud (*this->surface_, polygons_, "search surface");
   sgsoft::validateSurface (surface);
-  sgsoft::ShapeInputs inputs = sgsoft::computeShapeInputs (surface, getModel ()->config ().inputs);
-  surface_descriptors_ = getModel ()->describe (inputs);
-  spectral_basis_ = std::move (inputs.eigenpairs);
+  proxy_.reset ();
+  if (sgsoft::needsWorkingProxy (surface, working_))
+  {
+    auto proxy = std::make_shared<sgsoft::WorkingProxy> (sgsoft::buildWorkingProxy (surface, working_));
+    sgsoft::ValidationOptions pieces; // simplification may leave slivers; a scan's pieces stay pieces
+    pieces.allow_components = true;
+    sgsoft::validateSurface (proxy->surface, pieces);
+    sgsoft::ShapeInputs inputs = sgsoft::computeShapeInputs (proxy->surface, getModel ()->config ().inputs);
+    surface_descriptors_ = sgsoft::liftRows (*proxy, getModel ()->describe (inputs), true);
+    spectral_basis_ = std::move (inputs.eigenpairs);
+    proxy_ = std::move (proxy);
+  }
+  else
+  {
+    sgsoft::ShapeInputs inputs = sgsoft::computeShapeInputs (surface, getModel ()->config ().inputs);
+    surface_descriptors_ = getModel ()->describe (inputs);
+    spectral_basis_ = std::move (inputs.eigenpairs);
+  }
 
   // Input points that are surface vertices map to themselves; others to their nearest vertex.
   std::vector<int> vertex (this->indices_->size ());
