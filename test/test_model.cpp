@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 using namespace pcl::sgsoft;
 
@@ -126,6 +127,18 @@ TEST (SGSoftModel, BadModelFilesGiveClearErrors)
   EXPECT_NE (cut.find ("cut.sgsoft"), std::string::npos) << "the message names the file";
   sgsoft_test::writeText (dir + "/text.sgsoft", "not a model");
   EXPECT_NE (errorOf (dir + "/text.sgsoft").find ("truncated or corrupt"), std::string::npos);
+  // A model of the old LibTorch format (a zip archive): the error names the conversion.
+  sgsoft_test::writeText (dir + "/old.sgsoft", std::string ("PK\x03\x04", 4) + "archive/data.pkl");
+  EXPECT_NE (errorOf (dir + "/old.sgsoft").find ("sgsoft_train --upgrade-model"), std::string::npos);
+  // One flipped byte in the tensors fails the checksum.
+  std::string bytes;
+  {
+    std::ifstream in (dir + "/m.sgsoft", std::ios::binary);
+    bytes.assign (std::istreambuf_iterator<char> (in), {});
+  }
+  bytes[bytes.size () - 100] ^= 0x40;
+  sgsoft_test::writeText (dir + "/flipped.sgsoft", bytes);
+  EXPECT_NE (errorOf (dir + "/flipped.sgsoft").find ("checksum"), std::string::npos);
 }
 
 TEST (SGSoftModel, WrongInputSizeIsRefused)
