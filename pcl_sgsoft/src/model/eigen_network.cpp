@@ -44,7 +44,7 @@ vectorOf (const NamedTensor& t, long expected)
   return Eigen::Map<const Eigen::RowVectorXf> (t.values.data (), expected);
 }
 
-/** Columns \a begin.. of every row of \a a and \a b side by side. */
+/** \a a and \a b side by side (the same rows). */
 Matrix
 concatColumns (const Matrix& a, const Matrix& b)
 {
