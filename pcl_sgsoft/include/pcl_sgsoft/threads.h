@@ -10,9 +10,10 @@
 namespace pcl {
 namespace sgsoft {
 
-/** \brief Caps the threads of the network, the descriptor searches and the solvers at
- * \a threads (0: no cap). Call it before the first model is created or loaded: the network's
- * thread count is set then. */
+/** \brief Caps the threads of the descriptor searches, the solvers, the library's parallel loops
+ * and (in pcl_sgsoft_train) LibTorch's training threads at \a threads (0: no cap). The network's
+ * forward pass runs on the thread that calls describe(): describe shapes from several threads
+ * to use more cores. Call it before training starts: LibTorch's thread count is set then. */
 void
 setThreadLimit (int threads);
 
