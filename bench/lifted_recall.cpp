@@ -43,7 +43,6 @@ main (int argc, char** argv)
     const Surface source = loadSurface (argv[1], load), target = loadSurface (argv[2], load);
     auto described = [&] (const Surface& s, WorkingProxy& proxy) {
       proxy = buildWorkingProxy (s, working);
-      validateSurface (proxy.surface, load);
       const DescriptorMatrix at_proxy = model->describe (computeShapeInputs (proxy.surface, model->config ().inputs));
       return std::make_pair (at_proxy, liftRows (proxy, at_proxy, true));
     };

@@ -1,7 +1,9 @@
 #include <pcl_sgsoft/mesh/working_proxy.h>
 
 #include <pcl_sgsoft/mesh/cgal_conversions.h>
+#include <pcl_sgsoft/mesh/pcl_conversions.h>
 #include <pcl_sgsoft/mesh/surface_error.h>
+#include <pcl_sgsoft/mesh/surface_validation.h>
 
 #include "../parallel_for.h"
 
@@ -59,16 +61,6 @@ meshNeighbours (const Surface& s)
     list.erase (std::unique (list.begin (), list.end ()), list.end ());
   }
   return n;
-}
-
-pcl::PointCloud<pcl::PointXYZ>::Ptr
-toXyz (const Points& p)
-{
-  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud (new pcl::PointCloud<pcl::PointXYZ>);
-  cloud->resize (static_cast<std::size_t> (p.rows ()));
-  for (Eigen::Index i = 0; i < p.rows (); ++i)
-    (*cloud)[static_cast<std::size_t> (i)].getVector3fMap () = p.row (i).transpose ().cast<float> ();
-  return cloud;
 }
 
 std::vector<std::vector<int>>
@@ -153,6 +145,11 @@ meshProxy (const Surface& surface, int target_vertices)
       sortByWeight (proxy.anchors.row (i), proxy.weights.row (i));
     }
   });
+  // Simplification can leave slivers and needles; the pieces of a shape with several stay
+  // several. Validation drops faces only (no vertex is renumbered), so the tracing stays valid.
+  ValidationOptions pieces;
+  pieces.allow_components = true;
+  validateSurface (proxy.surface, pieces);
   proxy.neighbours = meshNeighbours (proxy.surface);
   return proxy;
 }
@@ -241,7 +238,7 @@ cloudProxy (const Surface& surface, int target_vertices)
     proxy.surface.vertices.row (static_cast<Eigen::Index> (r)) = p.row (representative[r]);
 
   pcl::KdTreeFLANN<pcl::PointXYZ> tree;
-  tree.setInputCloud (toXyz (proxy.surface.vertices));
+  tree.setInputCloud (toPointCloud (proxy.surface));
   const long n = p.rows ();
   const int k = std::min (3, proxy.surface.numVertices ());
   // A floor on the squared distance, so that a point on a proxy point takes it whole but two
@@ -309,7 +306,7 @@ identityProxy (const Surface& surface)
   if (surface.isPointCloud ())
   {
     pcl::KdTreeFLANN<pcl::PointXYZ> tree;
-    tree.setInputCloud (toXyz (surface.vertices));
+    tree.setInputCloud (toPointCloud (surface));
     proxy.neighbours = cloudNeighbours (surface, tree, 8);
   }
   else

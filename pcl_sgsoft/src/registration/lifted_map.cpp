@@ -1,5 +1,7 @@
 #include <pcl_sgsoft/registration/lifted_map.h>
 
+#include <pcl_sgsoft/mesh/pcl_conversions.h>
+
 #include "../blas_threads.h"
 #include "../parallel_for.h"
 
@@ -184,12 +186,8 @@ liftedMapByPosition (const LiftedShape& source, const LiftedShape& target, const
   // The nearest target vertex to the blended image is taken from a k-d tree when it is owned near
   // the images (the usual case); otherwise, where another sheet of the surface is closer than
   // the right one (legs together), from a scan of the vertices owned there.
-  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud (new pcl::PointCloud<pcl::PointXYZ>);
-  cloud->resize (static_cast<std::size_t> (positions.rows ()));
-  for (Eigen::Index t = 0; t < positions.rows (); ++t)
-    (*cloud)[static_cast<std::size_t> (t)].getVector3fMap () = positions.row (t).transpose ().cast<float> ();
   pcl::KdTreeFLANN<pcl::PointXYZ> tree;
-  tree.setInputCloud (cloud);
+  tree.setInputCloud (toPointCloud (*target.surface));
   NearestNeighbours out;
   out.index.assign (static_cast<std::size_t> (sp.originalVertices ()), 0);
   out.score.assign (out.index.size (), 0.0f);

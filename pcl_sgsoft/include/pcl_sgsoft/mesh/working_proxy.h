@@ -37,7 +37,7 @@ struct WorkingResolutionOptions
 /** \brief A simplified stand-in for a surface, and how every original vertex sits on it. */
 struct WorkingProxy
 {
-  Surface surface; ///< the proxy (a mesh for a mesh, a cloud for a cloud)
+  Surface surface; ///< the proxy (a mesh for a mesh, a cloud for a cloud), validated (its pieces kept)
   /** For each original vertex, three proxy vertices (repeated when fewer matter) ... */
   Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor> anchors;
   /** ... and their weights (non-negative, summing to 1; the first is the largest). */

@@ -78,9 +78,6 @@ SGSoftFeatureEstimation<PointInT, PointOutT>::computeFeature (PointCloudOut& out
   if (sgsoft::needsWorkingProxy (surface, working_))
   {
     auto proxy = std::make_shared<sgsoft::WorkingProxy> (sgsoft::buildWorkingProxy (surface, working_));
-    sgsoft::ValidationOptions pieces; // simplification may leave slivers; a scan's pieces stay pieces
-    pieces.allow_components = true;
-    sgsoft::validateSurface (proxy->surface, pieces);
     sgsoft::ShapeInputs inputs = sgsoft::computeShapeInputs (proxy->surface, getModel ()->config ().inputs);
     surface_descriptors_ = sgsoft::liftRows (*proxy, getModel ()->describe (inputs), true);
     spectral_basis_ = std::move (inputs.eigenpairs);
