@@ -103,7 +103,11 @@ readTensors (const std::string& path, const nlohmann::json& listed, const ModelC
 } // namespace
 
 SGSoftModel::SGSoftModel (const ModelConfig& config, std::uint64_t seed)
-    : impl_ (new Impl (config, initialNetworkTensors (config, seed)))
+    : SGSoftModel (std::make_unique<Impl> (config, initialNetworkTensors (config, seed)))
+{
+}
+
+SGSoftModel::SGSoftModel (std::unique_ptr<Impl> impl) : impl_ (std::move (impl))
 {
   keepEigenOnOneThread ();
 }
@@ -165,10 +169,10 @@ SGSoftModel::average (const std::vector<ConstPtr>& models)
   for (const auto& m : models)
     if (!sameTensors (models.front ()->config (), m->config ()))
       throw ModelError ("average: the models have different configurations");
-  auto out = std::make_shared<SGSoftModel> (models.front ()->config ());
-  for (std::size_t t = 0; t < out->impl_->tensors.size (); ++t)
+  std::vector<NamedTensor> tensors = models.front ()->impl_->tensors;
+  for (std::size_t t = 0; t < tensors.size (); ++t)
   {
-    auto& values = out->impl_->tensors[t].values;
+    auto& values = tensors[t].values;
     for (std::size_t i = 0; i < values.size (); ++i)
     {
       double sum = 0;
@@ -177,8 +181,7 @@ SGSoftModel::average (const std::vector<ConstPtr>& models)
       values[i] = static_cast<float> (sum / static_cast<double> (models.size ()));
     }
   }
-  out->impl_->rebuild ();
-  return out;
+  return Ptr (new SGSoftModel (std::make_unique<Impl> (models.front ()->config (), std::move (tensors))));
 }
 
 void
@@ -253,11 +256,10 @@ SGSoftModel::load (const std::string& path)
   }
   auto tensors = readTensors (path, header.value ("tensors", nlohmann::json ()), config, bytes,
                               header_start + static_cast<std::size_t> (length), end);
-  auto model = std::make_shared<SGSoftModel> (config);
-  model->impl_->tensors = std::move (tensors);
+  Ptr model;
   try
   {
-    model->impl_->rebuild ();
+    model.reset (new SGSoftModel (std::make_unique<Impl> (config, std::move (tensors))));
   }
   catch (const std::exception& e)
   {

@@ -25,8 +25,8 @@ public:
 /** \brief The SGSoft network with its configuration and input standardisation.
  *
  * One forward pass per shape gives one unit descriptor per vertex; correspondences
- * are cosine nearest neighbours between two shapes' descriptors. The torch
- * modules live behind this class, so including it does not pull in LibTorch.
+ * are cosine nearest neighbours between two shapes' descriptors. The network runs in Eigen
+ * (no LibTorch); training (pcl_sgsoft_train) copies its tensors into LibTorch modules and back.
  */
 class SGSoftModel
 {
@@ -91,7 +91,7 @@ public:
   long
   parameterCount () const;
 
-  /** \brief The torch side, for the trainer (defined in a private header). */
+  /** \brief The tensors and the inference network, for the trainer's bridge (a private header). */
   struct Impl;
   Impl&
   impl ()
@@ -105,6 +105,9 @@ public:
   }
 
 private:
+  /** \brief A model of these parts: load() and average() make theirs without drawing initial tensors. */
+  explicit SGSoftModel (std::unique_ptr<Impl> impl);
+
   std::unique_ptr<Impl> impl_;
 };
 
