@@ -85,10 +85,10 @@ EigenNetwork::Mlp::operator() (const Matrix& x) const
 }
 
 EigenNetwork::Linear
-EigenNetwork::linear (const std::string& name) const
+EigenNetwork::linear (const Tensors& tensors, const std::string& name)
 {
-  const auto& w = tensorNamed (*tensors_, name + ".weight");
-  const auto& b = tensorNamed (*tensors_, name + ".bias");
+  const auto& w = tensorNamed (tensors, name + ".weight");
+  const auto& b = tensorNamed (tensors, name + ".bias");
   if (w.shape.size () != 2)
     throw std::invalid_argument (w.name + ": not a matrix");
   Linear l;
@@ -98,56 +98,56 @@ EigenNetwork::linear (const std::string& name) const
 }
 
 EigenNetwork::LayerNorm
-EigenNetwork::layerNorm (const std::string& name) const
+EigenNetwork::layerNorm (const Tensors& tensors, const std::string& name)
 {
-  const auto& w = tensorNamed (*tensors_, name + ".weight");
+  const auto& w = tensorNamed (tensors, name + ".weight");
   LayerNorm n;
   n.weight = vectorOf (w, w.size ());
-  n.bias = vectorOf (tensorNamed (*tensors_, name + ".bias"), w.size ());
+  n.bias = vectorOf (tensorNamed (tensors, name + ".bias"), w.size ());
   return n;
 }
 
 EigenNetwork::Mlp
-EigenNetwork::mlp (const std::string& name) const
+EigenNetwork::mlp (const Tensors& tensors, const std::string& name)
 {
-  return Mlp{linear (name + ".0"), linear (name + ".2")};
+  return Mlp{linear (tensors, name + ".0"), linear (tensors, name + ".2")};
 }
 
 EigenNetwork::EigenNetwork (const ModelConfig& config, const std::vector<NamedTensor>& tensors)
-    : config_ (config), tensors_ (&tensors)
+    : config_ (config)
 {
   const long in = inputChannels (config.inputs);
   input_mean_ = vectorOf (tensorNamed (tensors, "input_mean"), in);
   input_std_ = vectorOf (tensorNamed (tensors, "input_std"), in);
   distance_slope_ = vectorOf (tensorNamed (tensors, "distance_slope"), config.heads);
   aggregation_logits_ = vectorOf (tensorNamed (tensors, "aggregation_logits"), config.layers);
-  vertex_in_ = linear ("vertex_mlp.0");
-  vertex_norm_ = layerNorm ("vertex_mlp.1");
-  vertex_out_ = linear ("vertex_mlp.3");
-  patch_ = mlp ("patch_mlp");
-  geodesic_ = mlp ("geodesic_mlp");
+  vertex_in_ = linear (tensors, "vertex_mlp.0");
+  vertex_norm_ = layerNorm (tensors, "vertex_mlp.1");
+  vertex_out_ = linear (tensors, "vertex_mlp.3");
+  patch_ = mlp (tensors, "patch_mlp");
+  geodesic_ = mlp (tensors, "geodesic_mlp");
   for (int l = 0; l < config.layers; ++l)
   {
     const std::string name = "layer" + std::to_string (l);
-    layers_.push_back ({layerNorm (name + ".norm1"), layerNorm (name + ".norm2"), linear (name + ".qkv"),
-                        linear (name + ".out"), linear (name + ".ffn1"), linear (name + ".ffn2")});
-    layer_norms_.push_back (layerNorm ("layer_norm" + std::to_string (l)));
+    layers_.push_back ({layerNorm (tensors, name + ".norm1"), layerNorm (tensors, name + ".norm2"),
+                        linear (tensors, name + ".qkv"), linear (tensors, name + ".out"),
+                        linear (tensors, name + ".ffn1"), linear (tensors, name + ".ffn2")});
+    layer_norms_.push_back (layerNorm (tensors, "layer_norm" + std::to_string (l)));
   }
-  head1_ = linear ("head1");
-  head2_ = linear ("head2");
+  head1_ = linear (tensors, "head1");
+  head2_ = linear (tensors, "head2");
   if (config.inputs.centre_directions)
   {
-    direction_bias_ = mlp ("direction_bias_mlp");
-    direction_token_ = mlp ("direction_token_mlp");
+    direction_bias_ = mlp (tensors, "direction_bias_mlp");
+    direction_token_ = mlp (tensors, "direction_token_mlp");
   }
   if (config.inputs.seen_directions)
   {
-    seen_bias_ = mlp ("seen_bias_mlp");
-    seen_token_ = mlp ("seen_token_mlp");
+    seen_bias_ = mlp (tensors, "seen_bias_mlp");
+    seen_token_ = mlp (tensors, "seen_token_mlp");
   }
   if (vertex_in_.weight.cols () != in || head2_.weight.rows () != config.descriptor_dim)
     throw std::invalid_argument ("the network's tensors do not fit its configuration");
-  tensors_ = nullptr; // everything is copied out; the tensors may go
 }
 
 Matrix
@@ -185,7 +185,7 @@ EigenNetwork::patchTokens (const ShapeInputs& in, const Matrix& h) const
 }
 
 Matrix
-EigenNetwork::attentionBias (const ShapeInputs& in, Matrix& tokens) const
+EigenNetwork::encodeCentres (const ShapeInputs& in, Matrix& tokens) const
 {
   const long g = static_cast<long> (in.centres.size ()), heads = config_.heads;
   Matrix bias;
@@ -284,7 +284,7 @@ EigenNetwork::describe (const ShapeInputs& in) const
   gelu (h);
 
   Matrix tokens = patchTokens (in, h);
-  const Matrix bias = attentionBias (in, tokens);
+  const Matrix bias = encodeCentres (in, tokens);
 
   // Transformer fusion with the softmax-weighted sum of every layer's normalised output.
   Eigen::RowVectorXf alpha = (aggregation_logits_.array () - aggregation_logits_.maxCoeff ()).exp ();

@@ -54,17 +54,18 @@ private:
     Linear qkv, out, ffn1, ffn2;
   };
 
-  Linear linear (const std::string& name) const;
-  LayerNorm layerNorm (const std::string& name) const;
-  Mlp mlp (const std::string& name) const;
+  using Tensors = std::vector<NamedTensor>;
+  static Linear linear (const Tensors& tensors, const std::string& name);
+  static LayerNorm layerNorm (const Tensors& tensors, const std::string& name);
+  static Mlp mlp (const Tensors& tensors, const std::string& name);
 
   Matrix patchTokens (const ShapeInputs& in, const Matrix& h) const;
-  /** Attention bias per head (H blocks of G x G, stacked: row h * G + i), empty when none. */
-  Matrix attentionBias (const ShapeInputs& in, Matrix& tokens) const;
+  /** Adds the geodesic encoding and the centre-direction terms to \a tokens, and returns the
+   * attention bias they give: per head a G x G block (row h * G + i); empty when none. */
+  Matrix encodeCentres (const ShapeInputs& in, Matrix& tokens) const;
   Matrix layerForward (const Layer& layer, const Matrix& x, const Matrix& bias) const;
 
   ModelConfig config_;
-  const std::vector<NamedTensor>* tensors_;
   Eigen::RowVectorXf input_mean_, input_std_, distance_slope_, aggregation_logits_;
   Linear vertex_in_, vertex_out_;
   LayerNorm vertex_norm_;
