@@ -1,7 +1,6 @@
 #include "torch_bridge.h"
 #include <pcl_sgsoft/atomic_file.h>
 #include "../model/threading.h"
-#include "../blas_threads.h"
 
 #include <pcl_sgsoft/descriptors/descriptor_matching.h>
 #include <pcl_sgsoft/train/mapped_set.h>
@@ -479,11 +478,6 @@ trainModel (const TrainConfig& c, bool restart)
 
   // The network starts from LibTorch's own draw for the seed, as it always has; the model
   // (what is saved and what inference runs) takes its tensors at every save.
-  static const bool threads_set = [] {
-    configureThreads (availableCores ());
-    return true;
-  }();
-  (void) threads_set;
   torch::manual_seed (c.seed);
   SGSoftNetwork net (c.model);
   SGSoftModel model (c.model);
@@ -558,6 +552,7 @@ validateModel (const TrainConfig& c, SGSoftModel& model, std::vector<std::pair<s
   std::vector<InputTensors> val_t;
   for (const auto& s : val)
     val_t.push_back (toTensors (s.inputs));
+  configureThreads (c.threads);
   SGSoftNetwork net = toTorchNetwork (model);
   return validate (net, val_t, val, toTensors (tmpl.inputs), tmpl, per_shape);
 }
