@@ -10,7 +10,6 @@
 #include <pcl_sgsoft/registration/lifted_map.h>
 
 #include <chrono>
-#include <future>
 #include <memory>
 
 #include <cstdlib>
@@ -39,15 +38,8 @@ matchFiles (const std::string& source_path, const std::string& target_path, cons
             const DenseMapOptions& options, Directions directions, const ShapeLoadOptions& load_options,
             bool accept_descriptor_files)
 {
-  // The two shapes are described side by side (each uses two threads inside, and its steps wait
-  // on each other: together they keep both cores busier). The model is loaded first, once.
-  const auto needsModel = [&] (const std::string& path) { return !(accept_descriptor_files && isDescriptorFile (path)); };
-  if (needsModel (source_path) || needsModel (target_path))
-    model.identity ();
-  auto target = std::async (std::launch::async,
-                            [&] { return describeFile (target_path, model, load_options, accept_descriptor_files); });
-  const DescribedFile source = describeFile (source_path, model, load_options, accept_descriptor_files);
-  return matchDescribed (source, target.get (), model, options, directions);
+  const auto both = describeFiles ({source_path, target_path}, model, load_options, accept_descriptor_files);
+  return matchDescribed (both[0], both[1], model, options, directions);
 }
 
 namespace {

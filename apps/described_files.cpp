@@ -3,7 +3,9 @@
 #include <pcl_sgsoft/eval/sgsoft_method.h>
 #include <pcl_sgsoft/mesh/surface_io.h>
 
+#include <algorithm>
 #include <chrono>
+#include <future>
 #include <filesystem>
 #include <numeric>
 #include <stdexcept>
@@ -67,16 +69,6 @@ describeSurface (DescribedFile& d, const Surface& surface, DescribedShape& shape
   d.inputs.eigenpairs = Eigenpairs ();
 }
 
-/** The proxy's validation: its simplification may leave needles and slivers, and the pieces of
- * a shape with several stay several. */
-ValidationOptions
-proxyValidation ()
-{
-  ValidationOptions o;
-  o.allow_components = true;
-  return o;
-}
-
 /** A shape above the working resolution: the proxy is described, and its descriptors lifted. */
 void
 describeThroughProxy (DescribedFile& d, const SGSoftModel& model, const WorkingResolutionOptions& working)
@@ -84,7 +76,6 @@ describeThroughProxy (DescribedFile& d, const SGSoftModel& model, const WorkingR
   auto t = std::chrono::steady_clock::now ();
   namingTheFile (d, [&] {
     d.proxy = std::make_shared<WorkingProxy> (buildWorkingProxy (*d.surface, working));
-    validateSurface (d.proxy->surface, proxyValidation ());
   });
   d.seconds_proxy = since (t);
   d.notes.push_back (d.path + ": " + std::to_string (d.surface->numVertices ()) + " vertices, described through a " +
@@ -161,6 +152,28 @@ describeFile (const std::string& path, const LazyModel& model, const ShapeLoadOp
   d.model_identity = model.identity ();
   d.seconds_describe = since (t);
   return d;
+}
+
+std::vector<DescribedFile>
+describeFiles (const std::vector<std::string>& paths, const LazyModel& model, const ShapeLoadOptions& load_options,
+               bool accept_descriptor_files)
+{
+  const auto needsModel = [&] (const std::string& path) { return !(accept_descriptor_files && isDescriptorFile (path)); };
+  if (std::any_of (paths.begin (), paths.end (), needsModel))
+    model.identity (); // LazyModel loads on first use and is not shared safely before that
+  std::vector<DescribedFile> described;
+  described.reserve (paths.size ());
+  for (std::size_t i = 0; i < paths.size (); i += 2)
+  {
+    std::future<DescribedFile> second;
+    if (i + 1 < paths.size ())
+      second = std::async (std::launch::async,
+                           [&, i] { return describeFile (paths[i + 1], model, load_options, accept_descriptor_files); });
+    described.push_back (describeFile (paths[i], model, load_options, accept_descriptor_files));
+    if (second.valid ())
+      described.push_back (second.get ());
+  }
+  return described;
 }
 
 DescriptorFile

@@ -86,6 +86,13 @@ DescribedFile
 describeFile (const std::string& path, const LazyModel& model, const ShapeLoadOptions& load_options,
               bool accept_descriptor_files = true);
 
+/** describeFile() of every path of \a paths, two at a time (each description waits on its own
+ * steps part of the time, so two side by side keep both cores busier), in the order given. The
+ * model is loaded once first, and only when a path is a shape file. */
+std::vector<DescribedFile>
+describeFiles (const std::vector<std::string>& paths, const LazyModel& model, const ShapeLoadOptions& load_options,
+               bool accept_descriptor_files = true);
+
 /** The descriptor-file record of a described shape file (with its basis when \a with_basis). */
 pcl::sgsoft::DescriptorFile
 toDescriptorFile (const DescribedFile& d, const LazyModel& model, bool with_basis = true);

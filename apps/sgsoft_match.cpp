@@ -26,7 +26,6 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <future>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -139,9 +138,8 @@ readPairs (const std::string& path)
   return pairs;
 }
 
-/** Every pair of the file, each shape described once (kept in memory for the run). Shapes are
- * described two at a time before any pair is matched: each description waits on its own steps
- * part of the time, so two side by side keep both cores busier. */
+/** Every pair of the file, each shape described once (two at a time, before any pair is
+ * matched; kept in memory for the run). */
 void
 matchPairs (const std::string& pairs_path, const sgsoft_apps::LazyModel& model, const sgsoft_apps::MapFlags& flags)
 {
@@ -152,20 +150,10 @@ matchPairs (const std::string& pairs_path, const sgsoft_apps::LazyModel& model, 
     for (const std::string& path : {p[0], p[1]})
       if (std::find (paths.begin (), paths.end (), path) == paths.end ())
         paths.push_back (path);
-  const auto load = sgsoft_apps::loadOptions (flags);
-  const auto needsModel = [] (const std::string& path) { return !pcl::sgsoft::isDescriptorFile (path); };
-  if (std::any_of (paths.begin (), paths.end (), needsModel))
-    model.identity (); // loaded once, before the workers share it
+  auto files = sgsoft_apps::describeFiles (paths, model, sgsoft_apps::loadOptions (flags));
   std::map<std::string, sgsoft_apps::DescribedFile> described;
-  for (std::size_t i = 0; i < paths.size (); i += 2)
-  {
-    std::future<sgsoft_apps::DescribedFile> second;
-    if (i + 1 < paths.size ())
-      second = std::async (std::launch::async, [&, i] { return sgsoft_apps::describeFile (paths[i + 1], model, load); });
-    described.emplace (paths[i], sgsoft_apps::describeFile (paths[i], model, load));
-    if (second.valid ())
-      described.emplace (paths[i + 1], second.get ());
-  }
+  for (std::size_t i = 0; i < paths.size (); ++i)
+    described.emplace (paths[i], std::move (files[i]));
   const auto shape = [&] (const std::string& path) -> const sgsoft_apps::DescribedFile& { return described.at (path); };
   for (std::size_t k = 0; k < pairs.size (); ++k)
   {
