@@ -10,7 +10,7 @@ foreach(app sgsoft_eval sgsoft_train sgsoft_describe)
     target_link_libraries(${app} PRIVATE pcl_sgsoft_train) # the only app with LibTorch
   endif()
   if(app STREQUAL "sgsoft_eval")
-    target_link_libraries(${app} PRIVATE pcl_sgsoft_vis) # the error-curve PNG
+    target_link_libraries(${app} PRIVATE pcl_sgsoft_vis pcl_sgsoft_baselines) # the error-curve PNG; FPFH, SHOT
   endif()
   target_compile_definitions(${app} PRIVATE SGSOFT_DEFAULT_CACHE_DIR="${SGSOFT_DEFAULT_CACHE_DIR}")
   install(TARGETS ${app} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

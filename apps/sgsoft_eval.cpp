@@ -9,6 +9,7 @@
 #include "cli.h"
 
 #include <pcl_sgsoft/eval/evaluation.h>
+#include <pcl_sgsoft/eval/pcl_baselines.h>
 #include <pcl_sgsoft/eval/report.h>
 #include <pcl_sgsoft/vis/line_plot.h>
 
@@ -74,6 +75,7 @@ main (int argc, char** argv)
   bool quiet = false;
   std::vector<int> zoomout;
   std::string methods;
+  registerPclBaselines ();
   for (const auto& n : descriptorMethodNames ())
     methods += (methods.empty () ? "" : ", ") + n;
   app.add_option ("--method", method_name, "Method: " + methods)->required ();

@@ -154,6 +154,7 @@ matchPairs (const std::string& pairs_path, const sgsoft_apps::LazyModel& model, 
   std::map<std::string, sgsoft_apps::DescribedFile> described;
   for (std::size_t i = 0; i < paths.size (); ++i)
     described.emplace (paths[i], std::move (files[i]));
+  const auto described_at = std::chrono::steady_clock::now ();
   const auto shape = [&] (const std::string& path) -> const sgsoft_apps::DescribedFile& { return described.at (path); };
   for (std::size_t k = 0; k < pairs.size (); ++k)
   {
@@ -163,9 +164,12 @@ matchPairs (const std::string& pairs_path, const sgsoft_apps::LazyModel& model, 
     writeMap (map_path, sgsoft_apps::mapInFileNumbering (m));
     std::cout << "pair " << k + 1 << "/" << pairs.size () << ": " << source << " -> " << target << ": " << map_path << "\n";
   }
-  const double seconds = std::chrono::duration<double> (std::chrono::steady_clock::now () - start).count ();
+  const auto end = std::chrono::steady_clock::now ();
+  const double seconds = std::chrono::duration<double> (end - start).count ();
   std::cout << pairs.size () << " pairs, " << described.size () << " shapes described, " << seconds << " s ("
-            << seconds / static_cast<double> (pairs.size ()) << " s per pair)\n";
+            << seconds / static_cast<double> (pairs.size ()) << " s per pair; describing "
+            << std::chrono::duration<double> (described_at - start).count () << " s, matching "
+            << std::chrono::duration<double> (end - described_at).count () << " s)\n";
 }
 
 } // namespace

@@ -4,9 +4,13 @@
 add_executable(time_pair time_pair.cpp)
 target_link_libraries(time_pair PRIVATE pcl_sgsoft Threads::Threads)
 
+# One shape's inputs and network pass, stage by stage on one thread.
+add_executable(time_shape time_shape.cpp)
+target_link_libraries(time_shape PRIVATE pcl_sgsoft)
+
 # PCL FPFH matching of a pair, the baseline of scripts/bench_real_inputs.sh.
 add_executable(match_fpfh match_fpfh.cpp)
-target_link_libraries(match_fpfh PRIVATE pcl_sgsoft)
+target_link_libraries(match_fpfh PRIVATE pcl_sgsoft_baselines)
 
 # Recall and cost of the coarse-to-fine search through working proxies against exact search.
 add_executable(lifted_recall lifted_recall.cpp)

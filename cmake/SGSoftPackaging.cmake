@@ -11,6 +11,9 @@ install(TARGETS pcl_sgsoft EXPORT pcl_sgsoftTargets
 install(TARGETS pcl_sgsoft_train EXPORT pcl_sgsoftTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS pcl_sgsoft_baselines EXPORT pcl_sgsoftTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS pcl_sgsoft_vis EXPORT pcl_sgsoftTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -9,3 +9,6 @@ foreach(example dense_correspondence rigid_registration label_transfer)
     add_test(NAME example_${example} COMMAND example_${example})
   endif()
 endforeach()
+# Rigid registration uses PCL's registration library (RANSAC rejection, SVD alignment) as any
+# PCL program does: pcl_sgsoft itself links only the PCL libraries it needs.
+target_link_libraries(example_rigid_registration PRIVATE ${PCL_REGISTRATION_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES})

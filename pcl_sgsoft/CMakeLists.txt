@@ -20,6 +20,7 @@ add_library(pcl_sgsoft SHARED
   src/geodesics/grouping.cpp
   src/geodesics/centre_directions.cpp
   src/blas_threads.cpp
+  src/blas_product.cpp
   src/descriptors/descriptor_matching.cpp
   src/registration/map_orientation.cpp
   src/registration/spectral_refinement.cpp
@@ -47,7 +48,6 @@ add_library(pcl_sgsoft SHARED
   src/eval/benchmark_dataset.cpp
   src/eval/distance_cache.cpp
   src/eval/descriptor_method.cpp
-  src/eval/pcl_baselines.cpp
   src/eval/spectral_methods.cpp
   src/eval/sgsoft_method.cpp
   src/features/sgsoft_feature.cpp
@@ -69,8 +69,8 @@ target_include_directories(pcl_sgsoft PUBLIC
 target_include_directories(pcl_sgsoft SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 target_link_libraries(pcl_sgsoft
   PRIVATE ${CMAKE_DL_LIBS}
-  PUBLIC Eigen3::Eigen ${PCL_LIBRARIES}
-  PRIVATE CGAL::CGAL CGAL::Eigen3_support nlohmann_json::nlohmann_json Threads::Threads BLAS::BLAS)
+  PUBLIC Eigen3::Eigen ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES} ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES} FLANN::FLANN
+  PRIVATE CGAL::CGAL CGAL::Eigen3_support nlohmann_json::nlohmann_json Threads::Threads)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(pcl_sgsoft PRIVATE OpenMP::OpenMP_CXX)
 endif()
@@ -79,6 +79,21 @@ target_compile_definitions(pcl_sgsoft PUBLIC EIGEN_HAS_CXX17_OVERALIGN=0)
 target_compile_definitions(pcl_sgsoft PRIVATE SGSOFT_MODELS_DIR="${CMAKE_SOURCE_DIR}/models"
                                               SGSOFT_DEFAULT_MODEL="${SGSOFT_DEFAULT_MODEL}")
 target_compile_options(pcl_sgsoft PRIVATE -Wall -Wextra)
+# Every symbol resolved inside the library or its own dependencies (a missing definition fails here,
+# not in whichever program happens to load a library that defines it).
+target_link_options(pcl_sgsoft PRIVATE -Wl,--no-undefined)
+
+# PCL's FPFH and SHOT as benchmark baselines, apart from the core library: PCL's features
+# library alone adds about 0.06 s (116k symbol relocations) to the start of every program that
+# loads it, and describing or matching shapes never needs it. PCL's registration templates are
+# header-only for the classes pcl_sgsoft extends; programs that use more of it link it themselves.
+add_library(pcl_sgsoft_baselines SHARED src/eval/pcl_baselines.cpp)
+add_library(pcl_sgsoft::pcl_sgsoft_baselines ALIAS pcl_sgsoft_baselines)
+target_link_libraries(pcl_sgsoft_baselines PUBLIC pcl_sgsoft PRIVATE ${PCL_FEATURES_LIBRARIES})
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(pcl_sgsoft_baselines PRIVATE OpenMP::OpenMP_CXX)
+endif()
+target_compile_options(pcl_sgsoft_baselines PRIVATE -Wall -Wextra)
 
 # Training: the only library that links LibTorch. Inference (SGSoftModel::describe) runs the
 # network in Eigen inside pcl_sgsoft, so that programs that only describe and match shapes do

@@ -4,7 +4,8 @@ include(GoogleTest)
 # Shapes and datasets generated for tests; the benchmark meshes are never used here.
 add_library(sgsoft_test_support STATIC support/test_shapes.cpp support/tiny_benchmark.cpp)
 sgsoft_cgal_sources(support/test_shapes.cpp test_geodesics.cpp)
-target_link_libraries(sgsoft_test_support PUBLIC pcl_sgsoft CGAL::CGAL)
+# Tests also use PCL's registration classes and the FPFH/SHOT baselines.
+target_link_libraries(sgsoft_test_support PUBLIC pcl_sgsoft pcl_sgsoft_baselines ${PCL_LIBRARIES} CGAL::CGAL)
 
 set(SGSOFT_TESTS
   test_surface_io

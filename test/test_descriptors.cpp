@@ -67,6 +67,30 @@ TEST (LocalFrameDescriptors, AReflectionNegatesExactlyTheOddMoments)
   EXPECT_GT (relativeDifference (d, m), 0.1); // the odd moments are not all near zero
 }
 
+TEST (LocalFrameDescriptors, MomentsOfASphereMatchTheirClosedForms)
+{
+  // On a sphere of radius R the surface within chord distance d of a point has area pi d^2, and a
+  // point at chord distance d lies d^2 / (2R) below the tangent plane. Over a neighbourhood of
+  // radius rho, in units of rho: mean height -rho / (4R), mean squared height rho^2 / (12 R^2),
+  // mean squared offset 1/2 (spread along x and y plus the squared height).
+  const double radius = 2.0;
+  const Surface s = sgsoft_test::makeSphere (20000, radius);
+  const LocalFrameOptions o;
+  const DescriptorMatrix d = localFrameDescriptors (s, o);
+  const double scale = std::sqrt (4.0 * M_PI) * radius; // sqrt of the area
+  for (std::size_t r = 0; r < o.radii.size (); ++r)
+  {
+    const double rho = o.radii[r] * scale;
+    const int at = kLocalFrameValuesPerRadius * static_cast<int> (r);
+    const Eigen::VectorXf height = d.col (at), squared_height = d.col (at + 3),
+                          spread = d.col (at + 1) + d.col (at + 2) + d.col (at + 3);
+    EXPECT_NEAR (height.mean (), -rho / (4.0 * radius), 0.05 * rho / (4.0 * radius)) << "radius " << o.radii[r];
+    EXPECT_NEAR (squared_height.mean (), rho * rho / (12.0 * radius * radius), 0.1 * rho * rho / (12.0 * radius * radius))
+        << "radius " << o.radii[r];
+    EXPECT_NEAR (spread.mean (), 0.5, 0.05) << "radius " << o.radii[r];
+  }
+}
+
 TEST (LocalFrameDescriptors, WorkOnPointClouds)
 {
   Surface cloud = sgsoft_test::makeBumpyShape (2000);

@@ -145,6 +145,7 @@ TEST (Reports, JsonAndMarkdownAreWritten)
 
 TEST (DescriptorMethods, RegistryKnowsBaselinesAndNamesUnknownOnes)
 {
+  registerPclBaselines ();
   EXPECT_EQ (makeDescriptorMethod ("fpfh")->name (), "fpfh");
   EXPECT_EQ (makeDescriptorMethod ("shot")->name (), "shot");
   try
@@ -161,6 +162,7 @@ TEST (DescriptorMethods, RegistryKnowsBaselinesAndNamesUnknownOnes)
 TEST (DescriptorMethods, BaselinesGiveOneFiniteRowPerVertex)
 {
   const Surface s = sgsoft_test::makeSphere (800);
+  registerPclBaselines ();
   for (const char* name : {"fpfh", "shot"})
   {
     const auto d = makeDescriptorMethod (name)->compute (s);

@@ -51,7 +51,7 @@ ScopedBlasThreads::~ScopedBlasThreads ()
     setter () (previous_);
 }
 
-ScopedSearchThreads::ScopedSearchThreads () : blas_ (availableCores ()), eigen_threads_ (Eigen::nbThreads ())
+ScopedSearchThreads::ScopedSearchThreads () : eigen_threads_ (Eigen::nbThreads ())
 {
   Eigen::setNbThreads (1);
 }

@@ -4,11 +4,10 @@
 namespace pcl {
 namespace sgsoft {
 
-/** Sets OpenBLAS to \a threads for this object's lifetime and restores the previous count after;
- * does nothing when the BLAS is not OpenBLAS. Torch's OpenMP workers spin while OpenBLAS runs
- * threads of its own, so the network runs with one BLAS thread (configureThreads()); the
- * descriptor and spectral searches run outside the network and use every core. The count is
- * process-wide: concurrent searches share it. */
+/** Sets OpenBLAS (when it is loaded into the process) to \a threads for this object's lifetime and
+ * restores the previous count after; does nothing when the BLAS is not OpenBLAS. Torch's OpenMP
+ * workers spin while OpenBLAS runs threads of its own, so training runs with one BLAS thread
+ * (configureThreads()). The library's own products run on one BLAS thread each (blas_product.h). */
 class ScopedBlasThreads
 {
 public:
@@ -21,10 +20,10 @@ private:
   int previous_ = -1;
 };
 
-/** For nearest-neighbour searches and map refinement: OpenBLAS on every core and Eigen's own
- * products on one thread, restored after. Eigen parallelises its small products with OpenMP,
- * whose threads then spin beside OpenBLAS's: measured 0.25 s for one ZoomOut of a 5k pair with
- * both, 0.12 s with Eigen on one thread. */
+/** For nearest-neighbour searches and map refinement: Eigen's own products on one thread,
+ * restored after. Eigen parallelises its small products with OpenMP, whose threads then spin
+ * beside the searches' own (exactNearestNeighbours() shares its blocks out over the cores):
+ * measured 0.25 s for one ZoomOut of a 5k pair with both, 0.12 s with Eigen on one thread. */
 class ScopedSearchThreads
 {
 public:
@@ -34,7 +33,6 @@ public:
   ScopedSearchThreads& operator= (const ScopedSearchThreads&) = delete;
 
 private:
-  ScopedBlasThreads blas_;
   int eigen_threads_;
 };
 

@@ -1,8 +1,7 @@
 #include <pcl_sgsoft/descriptors/descriptor_matching.h>
 
-#include "../blas_threads.h"
-
-#include <cblas.h>
+#include "../blas_product.h"
+#include "../parallel_for.h"
 
 #include <algorithm>
 #include <cmath>
@@ -50,7 +49,6 @@ exactNearestNeighbours (const DescriptorMatrix& query, const DescriptorMatrix& r
     qry.rowwise ().normalize ();
   }
   const Eigen::RowVectorXf ref_sq = ref.rowwise ().squaredNorm ().transpose ();
-  Eigen::RowVectorXf distances;
 
   NearestNeighbours out;
   out.index.resize (static_cast<std::size_t> (query.rows ()));
@@ -58,48 +56,51 @@ exactNearestNeighbours (const DescriptorMatrix& query, const DescriptorMatrix& r
   if (with_second_best)
     out.second_score.resize (static_cast<std::size_t> (query.rows ()));
   // Row-major so that a row of a block is contiguous; each block is one BLAS sgemm (OpenBLAS
-  // through Debian's alternatives), several times faster than Eigen's generic kernel.
-  Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> products;
-  const int leading = std::max (1, static_cast<int> (ref.cols ())); // BLAS wants >= 1 even for 0 columns
-  const ScopedBlasThreads all_cores (availableCores ());
-  for (Eigen::Index start = 0; start < qry.rows (); start += block_rows)
-  {
-    const Eigen::Index rows = std::min<Eigen::Index> (block_rows, qry.rows () - start);
-    products.resize (rows, ref.rows ());
-    cblas_sgemm (CblasRowMajor, CblasNoTrans, CblasTrans, static_cast<int> (rows), static_cast<int> (ref.rows ()),
-                 static_cast<int> (ref.cols ()), 1.0f, qry.data () + start * qry.cols (), leading,
-                 ref.data (), leading, 0.0f, products.data (), static_cast<int> (ref.rows ()));
-    for (Eigen::Index r = 0; r < rows; ++r)
+  // through Debian's alternatives, several times faster than Eigen's generic kernel), the blocks
+  // shared out over the cores.
+  const Eigen::Index blocks = (qry.rows () + block_rows - 1) / block_rows;
+  parallelChunks (blocks, [&] (long first_block, long end_block) {
+    Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> products;
+    Eigen::RowVectorXf distances;
+    for (Eigen::Index start = first_block * block_rows; start < std::min<Eigen::Index> (qry.rows (), end_block * block_rows);
+         start += block_rows)
     {
-      Eigen::Index best;
-      const auto i = static_cast<std::size_t> (start + r);
-      if (metric == DescriptorMetric::Cosine)
-        out.score[i] = extremeIndex (products.row (r), true, best);
-      else
+      const Eigen::Index rows = std::min<Eigen::Index> (block_rows, qry.rows () - start);
+      products.resize (rows, ref.rows ());
+      productWithTransposed (qry.data () + start * qry.cols (), static_cast<int> (rows), ref.data (),
+                             static_cast<int> (ref.rows ()), static_cast<int> (ref.cols ()), products.data ());
+      for (Eigen::Index r = 0; r < rows; ++r)
       {
-        distances = ref_sq - 2.0f * products.row (r);
-        extremeIndex (distances, false, best);
-        out.score[i] = (qry.row (start + r) - ref.row (best)).squaredNorm ();
-      }
-      out.index[i] = static_cast<int> (best);
-      if (with_second_best)
-      {
-        float second = metric == DescriptorMetric::Cosine ? -2.0f : std::numeric_limits<float>::infinity ();
-        for (Eigen::Index c = 0; c < products.cols (); ++c)
+        Eigen::Index best;
+        const auto i = static_cast<std::size_t> (start + r);
+        if (metric == DescriptorMetric::Cosine)
+          out.score[i] = extremeIndex (products.row (r), true, best);
+        else
         {
-          if (c == best)
-            continue;
-          if (metric == DescriptorMetric::Cosine)
-            second = std::max (second, products (r, c));
-          else
-            second = std::min (second, ref_sq[c] - 2.0f * products (r, c));
+          distances = ref_sq - 2.0f * products.row (r);
+          extremeIndex (distances, false, best);
+          out.score[i] = (qry.row (start + r) - ref.row (best)).squaredNorm ();
         }
-        if (metric == DescriptorMetric::Euclidean && std::isfinite (second))
-          second += qry.row (start + r).squaredNorm ();
-        out.second_score[i] = second;
+        out.index[i] = static_cast<int> (best);
+        if (with_second_best)
+        {
+          float second = metric == DescriptorMetric::Cosine ? -2.0f : std::numeric_limits<float>::infinity ();
+          for (Eigen::Index c = 0; c < products.cols (); ++c)
+          {
+            if (c == best)
+              continue;
+            if (metric == DescriptorMetric::Cosine)
+              second = std::max (second, products (r, c));
+            else
+              second = std::min (second, ref_sq[c] - 2.0f * products (r, c));
+          }
+          if (metric == DescriptorMetric::Euclidean && std::isfinite (second))
+            second += qry.row (start + r).squaredNorm ();
+          out.second_score[i] = second;
+        }
       }
     }
-  }
+  }, 1);
   return out;
 }
 

@@ -2,8 +2,11 @@
 #include <pcl_sgsoft/mesh/local_triangulation.h>
 
 #include <Spectra/MatOp/SparseSymMatProd.h>
-#include <Spectra/MatOp/SymShiftInvert.h>
 #include <Spectra/SymGEigsShiftSolver.h>
+
+#include <Eigen/SparseCholesky>
+
+#include <Eigen/Geometry> // cross(): declared by Eigen/Core, defined here
 
 #include <algorithm>
 #include <stdexcept>
@@ -61,6 +64,45 @@ surfaceLaplacian (const Surface& surface)
   return surface.isPointCloud () ? pointCloudLaplacian (surface) : cotangentLaplacian (surface);
 }
 
+namespace {
+
+/** y = (L - sigma M)^-1 x for Spectra's shift-and-invert mode. L - sigma M is symmetric positive
+ * definite for the negative shifts used here, so a sparse LDL^T factorisation does (Spectra's
+ * own operator factorises it with a general sparse LU, several times slower). */
+class ShiftInvertLDLT
+{
+public:
+  using Scalar = double;
+
+  ShiftInvertLDLT (const Eigen::SparseMatrix<double>& stiffness, const Eigen::SparseMatrix<double>& mass)
+    : stiffness_ (stiffness), mass_ (mass)
+  {}
+
+  Eigen::Index rows () const { return stiffness_.rows (); }
+  Eigen::Index cols () const { return stiffness_.cols (); }
+
+  void
+  set_shift (double sigma)
+  {
+    solver_.compute (stiffness_ - sigma * mass_);
+    if (solver_.info () != Eigen::Success)
+      throw std::runtime_error ("smallestEigenpairs: the shifted Laplacian could not be factorised");
+  }
+
+  void
+  perform_op (const double* x_in, double* y_out) const
+  {
+    Eigen::Map<Eigen::VectorXd> (y_out, rows ()) = solver_.solve (Eigen::Map<const Eigen::VectorXd> (x_in, rows ()));
+  }
+
+private:
+  const Eigen::SparseMatrix<double>& stiffness_;
+  const Eigen::SparseMatrix<double>& mass_;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;
+};
+
+} // namespace
+
 Eigenpairs
 smallestEigenpairs (const Laplacian& laplacian, int count)
 {
@@ -72,7 +114,7 @@ smallestEigenpairs (const Laplacian& laplacian, int count)
   mass.reserve (Eigen::VectorXi::Constant (n, 1));
   for (Eigen::Index i = 0; i < n; ++i)
     mass.insert (i, i) = laplacian.mass[i];
-  using ShiftInvert = Spectra::SymShiftInvert<double, Eigen::Sparse, Eigen::Sparse>;
+  using ShiftInvert = ShiftInvertLDLT;
   using MassProduct = Spectra::SparseSymMatProd<double>;
   ShiftInvert op (laplacian.stiffness, mass);
   MassProduct bop (mass);

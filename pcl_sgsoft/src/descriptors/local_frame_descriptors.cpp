@@ -6,7 +6,10 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "../parallel_for.h"
+
 #include <algorithm>
+#include <numeric>
 #include <queue>
 #include <cmath>
 
@@ -102,57 +105,105 @@ localFrameDescriptorSize (const LocalFrameOptions& options)
 
 namespace {
 
-/** The right-handed frame (x, y, n) of a neighbourhood: x its dominant tangent direction, signed
- * so that the third moment along it is positive. \a d are the neighbours' offsets (scaled by the
- * radius), \a w their surface shares. */
-Eigen::Matrix3d
-localFrame (const std::vector<Eigen::Vector3d>& d, const std::vector<double>& w, const Eigen::Vector3d& nz)
+/** Weighted power sums of a neighbourhood's offsets v (from the centre vertex): sum w, sum w v,
+ * sum w v v^T and sum w v (x) v (x) v. Every value of a radius is a contraction of these with the
+ * frame's axes, so one pass over the neighbours gives the frame and all its moments. */
+struct OffsetMoments
 {
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero ();
-  for (std::size_t j = 0; j < d.size (); ++j)
-  {
-    const Eigen::Vector3d t = d[j] - d[j].dot (nz) * nz;
-    cov += w[j] * t * t.transpose ();
-  }
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es (cov);
-  Eigen::Vector3d x = es.eigenvectors ().col (2);
-  x = (x - x.dot (nz) * nz).normalized ();
-  double third = 0;
-  for (std::size_t j = 0; j < d.size (); ++j)
-    third += w[j] * std::pow (d[j].dot (x), 3);
-  if (third < 0)
-    x = -x;
-  Eigen::Matrix3d frame;
-  frame << x, nz.cross (x), nz; // right-handed: (x, y, n)
-  return frame;
-}
+  double weight = 0;
+  int count = 0;
+  Eigen::Vector3d first = Eigen::Vector3d::Zero ();
+  Eigen::Matrix3d second = Eigen::Matrix3d::Zero ();
+  double third[3][3][3] = {};
 
-/** The kLocalFrameValuesPerRadius moments of the offsets in their local frame, into \a f. */
-void
-frameMoments (const std::vector<Eigen::Vector3d>& d, const std::vector<double>& w, double total,
-              const Eigen::Vector3d& nz, float* f)
-{
-  const Eigen::Matrix3d frame = localFrame (d, w, nz);
-  const Eigen::Vector3d x = frame.col (0), y = frame.col (1);
-  double m[kLocalFrameValuesPerRadius] = {0};
-  for (std::size_t j = 0; j < d.size (); ++j)
+  void
+  add (const Eigen::Vector3d& v, double w)
   {
-    const Eigen::Vector3d& v = d[j];
-    const double a = v.dot (x), b = v.dot (y), c = v.dot (nz);
-    const double wj = w[j] / total;
-    m[0] += wj * c;         // height: curvature sign and size
-    m[1] += wj * a * a;     // spread along x
-    m[2] += wj * b * b;     // spread along y
-    m[3] += wj * c * c;
-    m[4] += wj * a * c;     // bending along x
-    m[5] += wj * a * a * a; // asymmetry along x (>= 0 by the sign rule)
-    m[6] += wj * b * c;     // odd in y: changes sign under reflection (kLocalFrameOddMoments)
-    m[7] += wj * a * b;     // odd in y
-    m[8] += wj * a * b * c; // odd in y
-    m[9] += wj * b * b * c;
-    m[10] += wj * a * a * c;
-    m[11] += wj * b * b * b; // odd in y
+    weight += w;
+    ++count;
+    first += w * v;
+    second.noalias () += (w * v) * v.transpose ();
+    // Only the 10 distinct entries i <= j <= k are summed; symmetrised() fills in the rest.
+    for (int i = 0; i < 3; ++i)
+      for (int j = i; j < 3; ++j)
+      {
+        const double wij = w * v[i] * v[j];
+        for (int k = j; k < 3; ++k)
+          third[i][j][k] += wij * v[k];
+      }
   }
+
+  void
+  add (const OffsetMoments& o)
+  {
+    weight += o.weight;
+    count += o.count;
+    first += o.first;
+    second += o.second;
+    for (int i = 0; i < 3; ++i)
+      for (int j = i; j < 3; ++j)
+        for (int k = j; k < 3; ++k)
+          third[i][j][k] += o.third[i][j][k];
+  }
+
+  /** The full symmetric third-order tensor from its distinct entries. */
+  void
+  symmetrise ()
+  {
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 3; ++k)
+        {
+          int s[3] = {i, j, k};
+          std::sort (s, s + 3);
+          third[i][j][k] = third[s[0]][s[1]][s[2]];
+        }
+  }
+
+  double
+  contract (const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) const
+  {
+    double sum = 0;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        for (int k = 0; k < 3; ++k)
+          sum += third[i][j][k] * a[i] * b[j] * c[k];
+    return sum;
+  }
+};
+
+/** The kLocalFrameValuesPerRadius moments, into \a f, of a neighbourhood of radius \a radius
+ * whose (symmetrised) power sums are \a s, in its right-handed frame (x, y, n): x is the dominant
+ * tangent direction, signed so that the third moment along it is positive. Offsets are taken
+ * in units of the radius, so every value is scale-free; the weights are normalised to sum 1. */
+void
+frameMoments (const OffsetMoments& s, double radius, const Eigen::Vector3d& n, float* f)
+{
+  const double r1 = 1.0 / (radius * s.weight), r2 = r1 / radius, r3 = r2 / radius;
+  const Eigen::Matrix3d tangent = Eigen::Matrix3d::Identity () - n * n.transpose ();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es (tangent * s.second * tangent);
+  Eigen::Vector3d x = es.eigenvectors ().col (2);
+  x = (x - x.dot (n) * n).normalized ();
+  if (s.contract (x, x, x) < 0)
+    x = -x;
+  const Eigen::Vector3d y = n.cross (x);
+  const auto second = [&] (const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return r2 * a.dot (s.second * b); };
+  const auto third = [&] (const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+    return r3 * s.contract (a, b, c);
+  };
+  const double m[kLocalFrameValuesPerRadius] = {
+      r1 * s.first.dot (n), // height: curvature sign and size
+      second (x, x),        // spread along x
+      second (y, y),        // spread along y
+      second (n, n),
+      second (x, n),        // bending along x
+      third (x, x, x),      // asymmetry along x (>= 0 by the sign rule)
+      second (y, n),        // odd in y: changes sign under reflection (kLocalFrameOddMoments)
+      second (x, y),        // odd in y
+      third (x, y, n),      // odd in y
+      third (y, y, n),
+      third (x, x, n),
+      third (y, y, y)};     // odd in y
   for (int k = 0; k < kLocalFrameValuesPerRadius; ++k)
     f[k] = static_cast<float> (m[k]);
 }
@@ -175,40 +226,54 @@ localFrameDescriptors (const Surface& surface, const LocalFrameOptions& options)
 
   DescriptorMatrix out (n, localFrameDescriptorSize (options));
   out.setZero ();
-  // One search at the largest radius per vertex; smaller radii take prefixes of its sorted result.
-  double largest = 0;
-  for (double r : options.radii)
-    largest = std::max (largest, r * scale);
-  pcl::Indices idx;
-  std::vector<float> sq;
-  std::vector<Eigen::Vector3d> d;
-  std::vector<double> w;
-  for (int i = 0; i < n; ++i)
-  {
-    tree.radiusSearch ((*cloud)[static_cast<std::size_t> (i)], largest, idx, sq); // sorted by distance
-    const Eigen::Vector3d p = surface.vertices.row (i).transpose ();
-    const Eigen::Vector3d nz = normals.row (i).transpose ();
-    if (nz.squaredNorm () == 0)
-      continue;
-    for (std::size_t r = 0; r < options.radii.size (); ++r)
+  // Radii from the smallest: each neighbour is summed into the shell of the smallest radius that
+  // holds it, and a radius's sums are those of its shell and every smaller one.
+  const int radii = static_cast<int> (options.radii.size ());
+  std::vector<int> by_size (static_cast<std::size_t> (radii));
+  std::iota (by_size.begin (), by_size.end (), 0);
+  std::sort (by_size.begin (), by_size.end (), [&] (int a, int b) { return options.radii[a] < options.radii[b]; });
+  std::vector<double> squared_radius;
+  for (int r : by_size)
+    squared_radius.push_back (options.radii[r] * scale * options.radii[r] * scale);
+  if (radii == 0)
+    return out;
+  tree.setSortedResults (false);
+  parallelChunks (n, [&] (long begin, long end) {
+    pcl::Indices idx;
+    std::vector<float> sq;
+    std::vector<OffsetMoments> shells (static_cast<std::size_t> (radii));
+    for (long i = begin; i < end; ++i)
     {
-      const double radius = options.radii[r] * scale;
-      // Offsets scaled by the radius, so every value is scale-free.
-      d.clear ();
-      w.clear ();
-      double total = 0;
-      for (std::size_t j = 0; j < idx.size () && sq[j] <= radius * radius; ++j)
-        if (idx[j] != i)
-        {
-          d.push_back ((surface.vertices.row (idx[j]).transpose () - p) / radius);
-          w.push_back (share[idx[j]]);
-          total += share[idx[j]];
-        }
-      if (d.size () < 3 || !(total > 0))
+      const Eigen::Vector3d nz = normals.row (i).transpose ();
+      if (nz.squaredNorm () == 0)
         continue;
-      frameMoments (d, w, total, nz, out.row (i).data () + kLocalFrameValuesPerRadius * r);
+      tree.radiusSearch ((*cloud)[static_cast<std::size_t> (i)], std::sqrt (squared_radius.back ()), idx, sq);
+      const Eigen::Vector3d p = surface.vertices.row (i).transpose ();
+      std::fill (shells.begin (), shells.end (), OffsetMoments ());
+      for (std::size_t j = 0; j < idx.size (); ++j)
+      {
+        if (idx[j] == i)
+          continue;
+        int shell = 0;
+        while (shell < radii && sq[j] > squared_radius[static_cast<std::size_t> (shell)])
+          ++shell;
+        if (shell < radii)
+          shells[static_cast<std::size_t> (shell)].add (surface.vertices.row (idx[j]).transpose () - p, share[idx[j]]);
+      }
+      OffsetMoments within;
+      for (int k = 0; k < radii; ++k)
+      {
+        within.add (shells[static_cast<std::size_t> (k)]);
+        if (within.count < 3 || !(within.weight > 0))
+          continue;
+        OffsetMoments full = within;
+        full.symmetrise ();
+        const int r = by_size[static_cast<std::size_t> (k)];
+        frameMoments (full, std::sqrt (squared_radius[static_cast<std::size_t> (k)]), nz,
+                      out.row (i).data () + kLocalFrameValuesPerRadius * r);
+      }
     }
-  }
+  }, 256);
   return out;
 }
 

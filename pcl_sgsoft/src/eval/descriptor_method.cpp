@@ -1,5 +1,4 @@
 #include <pcl_sgsoft/eval/descriptor_method.h>
-#include <pcl_sgsoft/eval/pcl_baselines.h>
 #include <pcl_sgsoft/eval/sgsoft_method.h>
 #include <pcl_sgsoft/descriptors/spectral_descriptors.h>
 #include <pcl_sgsoft/eval/spectral_methods.h>
@@ -17,10 +16,9 @@ using Factory = std::function<DescriptorMethod::Ptr (const MethodOptions&)>;
 std::map<std::string, Factory>&
 registry ()
 {
-  // The library's own methods are registered on first use, so no static-initialisation order matters.
+  // The library's own methods are registered on first use, so no static-initialisation order
+  // matters. PCL's FPFH and SHOT live in pcl_sgsoft_baselines: registerPclBaselines().
   static std::map<std::string, Factory> methods{
-      {"fpfh", [] (const MethodOptions& o) { return std::make_shared<FpfhMethod> (o); }},
-      {"shot", [] (const MethodOptions& o) { return std::make_shared<ShotMethod> (o); }},
       {"hks", [] (const MethodOptions&) { return std::make_shared<SpectralMethod> (SpectralMethod::Kind::Hks); }},
       {"wks", [] (const MethodOptions&) { return std::make_shared<SpectralMethod> (SpectralMethod::Kind::Wks); }},
       {"sgsoft", [] (const MethodOptions& o) { return std::make_shared<SGSoftMethod> (o); }},

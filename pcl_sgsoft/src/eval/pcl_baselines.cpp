@@ -81,5 +81,12 @@ ShotMethod::compute (const Surface& surface) const
   return estimateFeatures<Estimator, pcl::SHOT352, 352> (surface, radius_, threads_, &pcl::SHOT352::descriptor);
 }
 
+void
+registerPclBaselines ()
+{
+  registerDescriptorMethod ("fpfh", [] (const MethodOptions& o) { return std::make_shared<FpfhMethod> (o); });
+  registerDescriptorMethod ("shot", [] (const MethodOptions& o) { return std::make_shared<ShotMethod> (o); });
+}
+
 } // namespace sgsoft
 } // namespace pcl

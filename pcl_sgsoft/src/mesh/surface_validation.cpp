@@ -1,6 +1,8 @@
 #include <pcl_sgsoft/mesh/surface_validation.h>
 #include <pcl_sgsoft/mesh/vertex_subset.h>
 
+#include <Eigen/Geometry> // cross(): declared by Eigen/Core, defined here
+
 #include <algorithm>
 #include <array>
 #include <cmath>

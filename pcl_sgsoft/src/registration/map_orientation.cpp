@@ -3,6 +3,8 @@
 #include <pcl_sgsoft/mesh/surface_properties.h>
 #include <pcl_sgsoft/registration/map_orientation.h>
 
+#include <Eigen/Geometry> // cross(): declared by Eigen/Core, defined here
+
 #include <stdexcept>
 #include <string>
 

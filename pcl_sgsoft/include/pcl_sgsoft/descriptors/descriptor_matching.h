@@ -31,13 +31,13 @@ struct NearestNeighbours
 
 /** \brief Exact (not approximate) nearest neighbours of every \a query row among the \a reference rows.
  *
- * Works on blocks of \a block_rows query rows at a time, so memory stays at
- * block_rows x reference rows floats whatever the sizes; each block is one
+ * Works on blocks of \a block_rows query rows, one per core at a time, so memory stays at
+ * cores x block_rows x reference rows floats whatever the sizes; each block is one
  * matrix product, which is what makes exhaustive search fast.
  */
 NearestNeighbours
 exactNearestNeighbours (const DescriptorMatrix& query, const DescriptorMatrix& reference,
-                        DescriptorMetric metric, int block_rows = 1024, bool with_second_best = false);
+                        DescriptorMetric metric, int block_rows = 256, bool with_second_best = false);
 
 } // namespace sgsoft
 } // namespace pcl

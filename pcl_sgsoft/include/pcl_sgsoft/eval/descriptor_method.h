@@ -66,7 +66,7 @@ public:
 DescriptorMethod::Ptr
 makeDescriptorMethod (const std::string& name, const MethodOptions& options = MethodOptions ());
 
-/** \brief Registers a method factory under \a name (the library registers its own at start-up). */
+/** \brief Registers a method factory under \a name (the library registers its own on first use; PCL's FPFH and SHOT: registerPclBaselines()). */
 void
 registerDescriptorMethod (const std::string& name,
                           std::function<DescriptorMethod::Ptr (const MethodOptions&)> factory);

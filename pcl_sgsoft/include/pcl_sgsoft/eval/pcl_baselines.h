@@ -51,5 +51,11 @@ private:
   int threads_;
 };
 
+/** \brief Makes "fpfh" and "shot" known to makeDescriptorMethod(). These baselines live in
+ * the library pcl_sgsoft_baselines (it links PCL's features library, which the core library
+ * does not load); a program that names them by string calls this once first. */
+void
+registerPclBaselines ();
+
 } // namespace sgsoft
 } // namespace pcl
