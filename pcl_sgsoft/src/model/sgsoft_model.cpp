@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -60,12 +61,16 @@ isCentreDirectionTensor (const std::string& name)
 std::string
 readWholeFile (const std::string& path)
 {
-  std::ifstream in (path, std::ios::binary);
+  std::ifstream in (path, std::ios::binary | std::ios::ate);
   if (!in)
     throw ModelError (path + ": cannot open model file");
-  std::ostringstream s;
-  s << in.rdbuf ();
-  return s.str ();
+  // One read into a buffer of the file's size: a string stream grows and copies its buffer
+  // several times, which was half of loading a model.
+  std::string bytes (static_cast<std::size_t> (std::max<std::streamoff> (0, in.tellg ())), '\0');
+  in.seekg (0);
+  if (!in.read (bytes.data (), static_cast<std::streamsize> (bytes.size ())))
+    throw ModelError (path + ": cannot read model file");
+  return bytes;
 }
 
 /** The tensors a file's header lists, checked against the configuration's, with their values. */
