@@ -5,8 +5,9 @@ add_executable(time_pair time_pair.cpp)
 target_link_libraries(time_pair PRIVATE pcl_sgsoft Threads::Threads)
 
 # One shape's inputs and network pass, stage by stage on one thread.
+find_package(CLI11 REQUIRED)
 add_executable(time_shape time_shape.cpp)
-target_link_libraries(time_shape PRIVATE pcl_sgsoft)
+target_link_libraries(time_shape PRIVATE pcl_sgsoft CLI11::CLI11)
 
 # PCL FPFH matching of a pair, the baseline of scripts/bench_real_inputs.sh.
 add_executable(match_fpfh match_fpfh.cpp)

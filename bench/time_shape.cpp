@@ -12,6 +12,8 @@
 #include <pcl_sgsoft/model/sgsoft_model.h>
 #include <pcl_sgsoft/model/shape_inputs.h>
 
+#include <CLI/CLI.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <iostream>
@@ -23,21 +25,13 @@ using Clock = std::chrono::steady_clock;
 int
 main (int argc, char** argv)
 {
-  if (argc < 2)
-  {
-    std::cerr << "usage: time_shape SHAPE [--model FILE] [--repeat N]\n";
-    return 2;
-  }
-  std::string model_path = defaultModelPath ();
+  CLI::App app{"One shape's inputs and network pass, stage by stage on one thread (medians in seconds).", "time_shape"};
+  std::string shape_path, model_path = defaultModelPath ();
   int repeat = 5;
-  for (int i = 2; i + 1 < argc; i += 2)
-  {
-    const std::string a = argv[i];
-    if (a == "--model")
-      model_path = argv[i + 1];
-    else if (a == "--repeat")
-      repeat = std::stoi (argv[i + 1]);
-  }
+  app.add_option ("SHAPE", shape_path, "Shape to describe")->required ();
+  app.add_option ("--model", model_path, "Model file")->capture_default_str ();
+  app.add_option ("--repeat", repeat, "Runs (the median is printed)")->capture_default_str ()->check (CLI::PositiveNumber);
+  CLI11_PARSE (app, argc, argv);
   try
   {
     std::map<std::string, std::vector<double>> t;
@@ -46,7 +40,7 @@ main (int argc, char** argv)
     t["0 model file (once)"].push_back (std::chrono::duration<double> (Clock::now () - begin).count ());
     const ShapeInputOptions& o = model->config ().inputs;
     begin = Clock::now ();
-    Surface unit = loadSurface (argv[1]);
+    Surface unit = loadSurface (shape_path);
     t["0 shape file, read and validated (once)"].push_back (std::chrono::duration<double> (Clock::now () - begin).count ());
     normalizeToUnitArea (unit);
     auto lap = [&] (const char* name, Clock::time_point& since) {
@@ -88,7 +82,7 @@ main (int argc, char** argv)
       lap ("9 network", start);
       (void) groups, (void) ungroup, (void) hks, (void) wks, (void) local, (void) descriptors;
     }
-    std::cout << "shape " << argv[1] << " (" << unit.numVertices () << " vertices), " << repeat
+    std::cout << "shape " << shape_path << " (" << unit.numVertices () << " vertices), " << repeat
               << " runs, medians in seconds:\n";
     for (auto& [name, v] : t)
     {
