@@ -53,6 +53,39 @@ string(REGEX MATCH "^[0-9]+" target_vertices "${counts}")
 if(NOT n EQUAL target_vertices)
   message(FATAL_ERROR "transferred ${n} labels for ${target_vertices} target vertices")
 endif()
+# Any per-vertex values, through a map that sgsoft_match wrote: target line t is the source line
+# the map's line t names, as written (here each source line is "i i" for vertex i).
+execute_process(COMMAND ${MATCH} ${B} ${A} --map ${WORK}/b_a.map RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "sgsoft_match B A failed")
+endif()
+math(EXPR last "${source_vertices} - 1")
+set(rows "")
+foreach(i RANGE 0 ${last})
+  string(APPEND rows "${i} ${i}\n")
+endforeach()
+file(WRITE ${WORK}/a.rows "${rows}")
+execute_process(COMMAND ${TRANSFER} ${A} ${WORK}/a.rows ${B} ${WORK}/b.rows --map ${WORK}/b_a.map RESULT_VARIABLE rc)
+file(READ ${WORK}/b_a.map map_text)
+string(REGEX REPLACE "([0-9]+)\n" "\\1 \\1\n" expected "${map_text}")
+file(READ ${WORK}/b.rows got)
+if(rc OR NOT got STREQUAL expected)
+  message(FATAL_ERROR "values through --map are not the source lines the map names (rc ${rc})")
+endif()
+# The labels through that map are the labels the app's own match gives.
+execute_process(COMMAND ${TRANSFER} ${A} ${DATA}/human_a.labels ${B} ${WORK}/b_map.labels --map ${WORK}/b_a.map
+                RESULT_VARIABLE rc)
+file(READ ${WORK}/b.labels direct)
+file(READ ${WORK}/b_map.labels through_map)
+if(rc OR NOT direct STREQUAL through_map)
+  message(FATAL_ERROR "labels through sgsoft_match's map differ from the app's own match (rc ${rc})")
+endif()
+# Values that cannot colour the target: one line naming the file, nothing written.
+execute_process(COMMAND ${TRANSFER} ${A} ${WORK}/a.rows ${B} ${WORK}/never.rows --map ${WORK}/b_a.map
+                        --colors ${WORK}/never.ply RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 1 OR NOT err MATCHES "a.rows: --colors needs" OR EXISTS ${WORK}/never.rows OR EXISTS ${WORK}/never.ply)
+  message(FATAL_ERROR "uncolourable values should fail naming the file and write nothing, got ${rc}: ${err}")
+endif()
 
 # Clear errors, never a crash.
 execute_process(COMMAND ${MATCH} ${WORK}/missing.off ${B} RESULT_VARIABLE rc ERROR_VARIABLE err)
