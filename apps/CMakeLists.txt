@@ -18,9 +18,11 @@ endforeach()
 
 # Matching does not draw: sgsoft_match links no rendering library (VTK's start-up is not paid
 # by a match); apps that render link the visualisation library as well.
-add_executable(sgsoft_match sgsoft_match.cpp)
-target_link_libraries(sgsoft_match PRIVATE sgsoft_app_support)
-install(TARGETS sgsoft_match RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(app sgsoft_match sgsoft_deformation_transfer)
+  add_executable(${app} ${app}.cpp)
+  target_link_libraries(${app} PRIVATE sgsoft_app_support)
+  install(TARGETS ${app} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endforeach()
 foreach(app sgsoft_transfer_labels)
   add_executable(${app} ${app}.cpp)
   target_link_libraries(${app} PRIVATE sgsoft_app_support pcl_sgsoft_vis)

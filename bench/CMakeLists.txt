@@ -9,6 +9,13 @@ find_package(CLI11 REQUIRED)
 add_executable(time_shape time_shape.cpp)
 target_link_libraries(time_shape PRIVATE pcl_sgsoft CLI11::CLI11)
 
+# Deformation transfer against ground truth on generated bodies (true, SGSoft and FPFH maps).
+if(TARGET sgsoft_app_support)
+  add_executable(deformation_transfer_check deformation_transfer_check.cpp)
+  target_link_libraries(deformation_transfer_check PRIVATE sgsoft_app_support pcl_sgsoft_baselines CLI11::CLI11)
+  target_compile_definitions(deformation_transfer_check PRIVATE SGSOFT_DEFAULT_MAKEHUMAN_DIR="${SGSOFT_DEFAULT_MAKEHUMAN_DIR}")
+endif()
+
 # PCL FPFH matching of a pair, the baseline of scripts/bench_real_inputs.sh.
 add_executable(match_fpfh match_fpfh.cpp)
 target_link_libraries(match_fpfh PRIVATE pcl_sgsoft_baselines)

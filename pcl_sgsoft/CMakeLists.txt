@@ -26,6 +26,7 @@ add_library(pcl_sgsoft SHARED
   src/registration/spectral_refinement.cpp
   src/registration/dense_map.cpp
   src/registration/lifted_map.cpp
+  src/registration/deformation_transfer.cpp
   src/registration/sgsoft_registration.cpp
   src/descriptors/laplacian.cpp
   src/descriptors/spectral_descriptors.cpp

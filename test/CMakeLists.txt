@@ -27,6 +27,7 @@ set(SGSOFT_TESTS
   test_bad_input
   test_reliability
   test_working_proxy
+  test_deformation_transfer
 )
 foreach(name ${SGSOFT_TESTS})
   add_executable(${name} ${name}.cpp)
@@ -84,6 +85,7 @@ set_tests_properties(consumer_project_builds_against_install PROPERTIES TIMEOUT 
 add_test(NAME apps_match_and_transfer_labels
   COMMAND ${CMAKE_COMMAND}
     -DMATCH=$<TARGET_FILE:sgsoft_match> -DTRANSFER=$<TARGET_FILE:sgsoft_transfer_labels>
+    -DDEFORM=$<TARGET_FILE:sgsoft_deformation_transfer>
     -DDESCRIBE=$<TARGET_FILE:sgsoft_describe> -DZERO_SHOT=${CMAKE_SOURCE_DIR}/models/zero_shot.sgsoft
     -DDATA=${CMAKE_SOURCE_DIR}/examples/data -DWORK=${CMAKE_CURRENT_BINARY_DIR}/apps_check
     -P ${CMAKE_CURRENT_SOURCE_DIR}/apps_check.cmake)

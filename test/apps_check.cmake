@@ -87,6 +87,25 @@ if(NOT rc EQUAL 1 OR NOT err MATCHES "a.rows: --colors needs" OR EXISTS ${WORK}/
   message(FATAL_ERROR "uncolourable values should fail naming the file and write nothing, got ${rc}: ${err}")
 endif()
 
+# Deformation transfer: a source that does not move leaves the target as it is (same vertex
+# count, the file written); a "posed" source that is another mesh is refused naming it.
+execute_process(COMMAND ${DEFORM} ${A} ${A} ${B} ${WORK}/b_same.off --map ${WORK}/b_a.map RESULT_VARIABLE rc)
+file(STRINGS ${WORK}/b_same.off same_lines LIMIT_COUNT 2)
+list(GET same_lines 1 same_counts)
+file(STRINGS ${B} b_lines LIMIT_COUNT 2)
+list(GET b_lines 1 b_counts)
+if(rc OR NOT same_counts STREQUAL b_counts)
+  message(FATAL_ERROR "sgsoft_deformation_transfer should keep the target's mesh, got ${rc}: '${same_counts}' vs '${b_counts}'")
+endif()
+execute_process(COMMAND ${DEFORM} ${A} ${B} ${B} ${WORK}/never.off RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 1 OR NOT err MATCHES "human_b.off: not the mesh of" OR EXISTS ${WORK}/never.off)
+  message(FATAL_ERROR "a posed source of another mesh should fail naming it, got ${rc}: ${err}")
+endif()
+execute_process(COMMAND ${DEFORM} ${A} ${A} ${B} ${WORK}/never.obj RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 1 OR NOT err MATCHES "never.obj: the output is written as .off or .ply")
+  message(FATAL_ERROR "an unknown output format should fail naming it, got ${rc}: ${err}")
+endif()
+
 # Clear errors, never a crash.
 execute_process(COMMAND ${MATCH} ${WORK}/missing.off ${B} RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 1 OR NOT err MATCHES "missing.off")
