@@ -2,6 +2,7 @@
 #include "described_files.h"
 
 #include <pcl_sgsoft/eval/benchmark_dataset.h>
+#include <pcl_sgsoft/eval/evaluation.h>
 #include <pcl_sgsoft/eval/geodesic_error.h>
 #include <pcl_sgsoft/eval/sgsoft_method.h>
 #include <pcl_sgsoft/mesh/surface_io.h>
@@ -136,6 +137,20 @@ matchDescribed (const DescribedFile& source, const DescribedFile& target, const 
   if (directions != Directions::Forward)
     m.target_to_source = mapOf (target, source, own_target, own_source).source_to_target;
   return m;
+}
+
+std::vector<int>
+readTargetToSourceMap (const std::string& path, int target_vertices, int source_vertices)
+{
+  const std::vector<int> map = readMap (path);
+  if (static_cast<int> (map.size ()) != target_vertices)
+    throw std::runtime_error (path + ": " + std::to_string (map.size ()) + " lines for a target of " +
+                              std::to_string (target_vertices) + " vertices (write it with sgsoft_match TARGET SOURCE --map)");
+  for (std::size_t t = 0; t < map.size (); ++t)
+    if (map[t] < 0 || map[t] >= source_vertices)
+      throw std::runtime_error (path + ": line " + std::to_string (t + 1) + " names source vertex " +
+                                std::to_string (map[t]) + " of " + std::to_string (source_vertices));
+  return map;
 }
 
 std::vector<int>

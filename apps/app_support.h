@@ -67,6 +67,12 @@ matchDescribed (const DescribedFile& source, const DescribedFile& target, const 
 std::vector<int>
 mapInFileNumbering (const MatchedShapes& m);
 
+/** A map file read as each target vertex's source vertex (what 'sgsoft_match TARGET SOURCE
+ * --map' writes), refused with a one-line error naming the file unless it has one line per
+ * target vertex, each naming one of the source's vertices. */
+std::vector<int>
+readTargetToSourceMap (const std::string& path, int target_vertices, int source_vertices);
+
 /** Mean geodesic error (x1, in units of sqrt(target area)) and the per-line errors of a map
  * under ground-truth files (.vts, 1-based, line k of one corresponds to line k of the other);
  * with \a sample > 0, only that many evenly spaced lines. */

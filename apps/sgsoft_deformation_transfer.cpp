@@ -7,7 +7,6 @@
 #include "app_support.h"
 #include "cli.h"
 
-#include <pcl_sgsoft/eval/evaluation.h>
 #include <pcl_sgsoft/mesh/surface_io.h>
 #include <pcl_sgsoft/registration/deformation_transfer.h>
 
@@ -19,21 +18,6 @@
 using namespace pcl::sgsoft;
 
 namespace {
-
-/** The target-to-source map of a map file, checked against both shapes. */
-std::vector<int>
-readTargetToSource (const std::string& path, int target_vertices, int source_vertices)
-{
-  const std::vector<int> map = readMap (path);
-  if (static_cast<int> (map.size ()) != target_vertices)
-    throw std::runtime_error (path + ": " + std::to_string (map.size ()) + " lines for a target of " +
-                              std::to_string (target_vertices) + " vertices (write it with sgsoft_match TGT_REST SRC_REST --map)");
-  for (std::size_t t = 0; t < map.size (); ++t)
-    if (map[t] < 0 || map[t] >= source_vertices)
-      throw std::runtime_error (path + ": line " + std::to_string (t + 1) + " names source vertex " +
-                                std::to_string (map[t]) + " of " + std::to_string (source_vertices));
-  return map;
-}
 
 /** Whether the output is PLY (else OFF); any other extension is refused before any work. */
 bool
@@ -80,7 +64,7 @@ main (int argc, char** argv)
     if (!map_path.empty ())
     {
       target = loadSurface (target_path);
-      target_to_source = readTargetToSource (map_path, target.numVertices (), source_rest.numVertices ());
+      target_to_source = sgsoft_apps::readTargetToSourceMap (map_path, target.numVertices (), source_rest.numVertices ());
     }
     else
     {

@@ -9,7 +9,6 @@
 #include <pcl_sgsoft/atomic_file.h>
 #include "cli.h"
 
-#include <pcl_sgsoft/eval/evaluation.h>
 #include <pcl_sgsoft/mesh/surface_io.h>
 
 #include <pcl/console/print.h>
@@ -109,22 +108,6 @@ coloursOf (const VertexValues& values, const std::vector<int>& rows, const std::
   return rgb;
 }
 
-/** For every target vertex, the source vertex whose values it takes: from a map file that
- * sgsoft_match TGT SRC --map wrote, checked against both shapes. */
-std::vector<int>
-rowsFromMapFile (const std::string& map_path, int target_vertices, int source_vertices)
-{
-  const std::vector<int> map = readMap (map_path);
-  if (static_cast<int> (map.size ()) != target_vertices)
-    throw std::runtime_error (map_path + ": " + std::to_string (map.size ()) + " lines for a target of " +
-                              std::to_string (target_vertices) + " vertices (write it with sgsoft_match TGT SRC --map)");
-  for (std::size_t t = 0; t < map.size (); ++t)
-    if (map[t] < 0 || map[t] >= source_vertices)
-      throw std::runtime_error (map_path + ": line " + std::to_string (t + 1) + " names source vertex " +
-                                std::to_string (map[t]) + " of " + std::to_string (source_vertices));
-  return map;
-}
-
 } // namespace
 
 int
@@ -158,7 +141,7 @@ main (int argc, char** argv)
     {
       source_vertices = loadSurface (source_path).numVertices ();
       target = loadSurface (target_path);
-      rows = rowsFromMapFile (map_path, target.numVertices (), source_vertices);
+      rows = sgsoft_apps::readTargetToSourceMap (map_path, target.numVertices (), source_vertices);
     }
     else
     {
