@@ -16,6 +16,12 @@ if(TARGET sgsoft_app_support)
   target_compile_definitions(deformation_transfer_check PRIVATE SGSOFT_DEFAULT_MAKEHUMAN_DIR="${SGSOFT_DEFAULT_MAKEHUMAN_DIR}")
 endif()
 
+# Single-view and partial scans of FAUST_r test shapes matched to full shapes (every method).
+if(TARGET sgsoft_app_support)
+  add_executable(scan_benchmark scan_benchmark.cpp)
+  target_link_libraries(scan_benchmark PRIVATE sgsoft_app_support pcl_sgsoft_baselines CLI11::CLI11)
+endif()
+
 # PCL FPFH matching of a pair, the baseline of scripts/bench_real_inputs.sh.
 add_executable(match_fpfh match_fpfh.cpp)
 target_link_libraries(match_fpfh PRIVATE pcl_sgsoft_baselines)

@@ -60,9 +60,10 @@ add_library(pcl_sgsoft SHARED
   src/synth/human_generator.cpp
   src/synth/augmentation.cpp
   src/synth/human_template.cpp
+  src/synth/virtual_scanner.cpp
 )
 add_library(pcl_sgsoft::pcl_sgsoft ALIAS pcl_sgsoft)
-sgsoft_cgal_sources(src/mesh/cgal_conversions.cpp src/mesh/working_proxy.cpp src/synth/augmentation.cpp src/geodesics/heat_method.cpp)
+sgsoft_cgal_sources(src/synth/virtual_scanner.cpp src/mesh/cgal_conversions.cpp src/mesh/working_proxy.cpp src/synth/augmentation.cpp src/geodesics/heat_method.cpp)
 
 target_include_directories(pcl_sgsoft PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

@@ -28,6 +28,7 @@ set(SGSOFT_TESTS
   test_reliability
   test_working_proxy
   test_deformation_transfer
+  test_virtual_scanner
 )
 foreach(name ${SGSOFT_TESTS})
   add_executable(${name} ${name}.cpp)

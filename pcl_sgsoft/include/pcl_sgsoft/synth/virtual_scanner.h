@@ -1,0 +1,53 @@
+/**
+ * \file virtual_scanner.h
+ * \brief A depth sensor's view of a mesh: what one viewpoint sees, as points (or a range-image
+ * mesh) that remember the mesh vertex each came from.
+ */
+#pragma once
+
+#include <pcl_sgsoft/mesh/surface.h>
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <vector>
+
+namespace pcl {
+namespace sgsoft {
+
+/** \brief How the virtual scanner looks at a mesh. */
+struct VirtualScanOptions
+{
+  /** Direction the sensor looks along (from the sensor towards the mesh); the rays are parallel
+   * (an orthographic sensor) and cover the mesh's silhouette seen from there. */
+  Eigen::Vector3d direction{0.0, 0.0, -1.0};
+  int rows = 160, cols = 160; ///< rays across the silhouette's bounding rectangle
+  double noise = 0.002;       ///< depth noise (standard deviation along the ray), in units of sqrt(area)
+  double dropout = 0.0;       ///< fraction of returns lost at random, in [0, 1)
+  /** Also triangulate the range image: neighbouring returns whose depths differ by less than
+   * this many ray spacings are joined (0: a bare point cloud). */
+  double triangulate_depth_jump = 0.0;
+  std::uint64_t seed = 1;     ///< noise and dropout are reproducible
+};
+
+/** \brief What the scanner saw. */
+struct VirtualScan
+{
+  Surface surface;                ///< the returns (a cloud, or a mesh when triangulated)
+  std::vector<int> source_vertex; ///< per return, the scanned mesh's vertex nearest the hit point on its triangle
+};
+
+/** \brief Scans \a mesh from one viewpoint: each ray's first hit, moved along the ray by the
+ * sensor noise. Ground truth follows the scan: a return's source vertex is the corner of the hit
+ * triangle with the largest barycentric weight.
+ * \throws std::invalid_argument for a point cloud, a zero direction or an empty image */
+VirtualScan
+virtualScan (const Surface& mesh, const VirtualScanOptions& options = VirtualScanOptions ());
+
+/** \brief \a count directions spread around a body standing along +y (MakeHuman and FAUST's up
+ * axis), looking at it horizontally: 1 is from the front (-z), 2 front and back, 4 adds the sides. */
+std::vector<Eigen::Vector3d>
+aroundTheBody (int count);
+
+} // namespace sgsoft
+} // namespace pcl

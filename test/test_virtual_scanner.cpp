@@ -1,0 +1,77 @@
+// The virtual scanner: what one viewpoint sees of a mesh, with each return's source vertex.
+#include "support/test_shapes.h"
+
+#include <pcl_sgsoft/mesh/surface_properties.h>
+#include <pcl_sgsoft/synth/virtual_scanner.h>
+
+#include <gtest/gtest.h>
+
+using namespace pcl::sgsoft;
+
+TEST (VirtualScanner, SeesTheNearHemisphereOfASphere)
+{
+  const double radius = 2.0;
+  const Surface sphere = sgsoft_test::makeSphere (3000, radius);
+  VirtualScanOptions o;
+  o.noise = 0.0;
+  o.direction = Eigen::Vector3d (0, 0, -1); // looking down from +z
+  const VirtualScan scan = virtualScan (sphere, o);
+  ASSERT_EQ (scan.source_vertex.size (), static_cast<std::size_t> (scan.surface.numVertices ()));
+  EXPECT_TRUE (scan.surface.isPointCloud ());
+  // About pi/4 of the rays that cover the silhouette's square hit the disc.
+  EXPECT_NEAR (scan.surface.numVertices () / double (o.rows * o.cols), M_PI / 4, 0.02);
+  const double edge = std::sqrt (totalArea (sphere) / sphere.numVertices ()) * 1.6;
+  for (int i = 0; i < scan.surface.numVertices (); ++i)
+  {
+    const Eigen::RowVector3d p = scan.surface.vertices.row (i);
+    EXPECT_NEAR (p.norm (), radius, 0.01 * radius);
+    EXPECT_GT (p.z (), -0.05 * radius); // the far side is hidden
+    EXPECT_LT ((sphere.vertices.row (scan.source_vertex[static_cast<std::size_t> (i)]) - p).norm (), edge);
+  }
+}
+
+TEST (VirtualScanner, NoiseAndDropoutAreReproducible)
+{
+  const Surface sphere = sgsoft_test::makeSphere (2000);
+  VirtualScanOptions o;
+  o.dropout = 0.5;
+  const VirtualScan a = virtualScan (sphere, o), b = virtualScan (sphere, o);
+  EXPECT_EQ (a.surface.vertices, b.surface.vertices);
+  o.dropout = 0.0;
+  const VirtualScan full = virtualScan (sphere, o);
+  EXPECT_NEAR (a.surface.numVertices () / double (full.surface.numVertices ()), 0.5, 0.03);
+  // Noise runs along the rays (0.002 sqrt(area)); off the sphere it is that times the cosine
+  // between ray and normal, whose mean square over the disc the rays cover is 1/2.
+  double spread = 0;
+  for (int i = 0; i < full.surface.numVertices (); ++i)
+    spread += std::pow (full.surface.vertices.row (i).norm () - 1.0, 2);
+  EXPECT_NEAR (std::sqrt (spread / full.surface.numVertices ()), 0.002 * std::sqrt (4 * M_PI) / std::sqrt (2.0), 0.0005);
+}
+
+TEST (VirtualScanner, RangeImageTrianglesJoinNeighbouringReturns)
+{
+  const Surface sphere = sgsoft_test::makeSphere (2000);
+  VirtualScanOptions o;
+  o.triangulate_depth_jump = 3.0;
+  const VirtualScan scan = virtualScan (sphere, o);
+  ASSERT_GT (scan.surface.numFaces (), scan.surface.numVertices ()); // about two per return
+  const double spacing = 2.0 / o.cols;
+  for (int f = 0; f < scan.surface.numFaces (); ++f)
+    for (int c = 0; c < 3; ++c)
+      EXPECT_LT ((scan.surface.vertices.row (scan.surface.faces (f, c)) - scan.surface.vertices.row (scan.surface.faces (f, (c + 1) % 3))).norm (),
+                 6 * spacing);
+}
+
+TEST (VirtualScanner, ViewsAroundTheBodyAndBadInputs)
+{
+  const auto two = aroundTheBody (2);
+  ASSERT_EQ (two.size (), 2u);
+  EXPECT_NEAR (two[0].dot (two[1]), -1.0, 1e-12);
+  EXPECT_NEAR (std::abs (aroundTheBody (4)[2].dot (two[0])), 0.0, 1e-12);
+  Surface cloud = sgsoft_test::makeSphere (500);
+  cloud.faces.resize (0, 3);
+  EXPECT_THROW (virtualScan (cloud), std::invalid_argument);
+  VirtualScanOptions o;
+  o.direction.setZero ();
+  EXPECT_THROW (virtualScan (sgsoft_test::makeSphere (500), o), std::invalid_argument);
+}
