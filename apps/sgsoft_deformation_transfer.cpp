@@ -73,6 +73,12 @@ main (int argc, char** argv)
                                         sgsoft_apps::Directions::Backward, sgsoft_apps::loadOptions (map_flags));
       for (const auto& note : m.notes)
         std::cout << "note: " << note << "\n";
+      // The map indexes the source as matchFiles loaded it: a loading option that removed
+      // vertices would make it name other vertices of the rest and posed meshes read here.
+      if (m.source.numVertices () != source_rest.numVertices ())
+        throw std::runtime_error (source_rest_path + ": the loading options kept " + std::to_string (m.source.numVertices ()) +
+                                  " of its " + std::to_string (source_rest.numVertices ()) +
+                                  " vertices; deformation transfer needs every vertex of the source");
       target = std::move (m.target);
       target_to_source = std::move (m.target_to_source);
     }
