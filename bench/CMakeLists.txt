@@ -1,11 +1,13 @@
 # Benchmark programs: run by hand (not by ctest), since timings depend on the machine's load.
 
+# Every program parses its options with CLI11.
+find_package(CLI11 REQUIRED)
+
 # One SGSoft pair end to end, with the time split and peak memory.
 add_executable(time_pair time_pair.cpp)
-target_link_libraries(time_pair PRIVATE pcl_sgsoft Threads::Threads)
+target_link_libraries(time_pair PRIVATE pcl_sgsoft Threads::Threads CLI11::CLI11)
 
 # One shape's inputs and network pass, stage by stage on one thread.
-find_package(CLI11 REQUIRED)
 add_executable(time_shape time_shape.cpp)
 target_link_libraries(time_shape PRIVATE pcl_sgsoft CLI11::CLI11)
 
@@ -24,11 +26,11 @@ endif()
 
 # PCL FPFH matching of a pair, the baseline of scripts/bench_real_inputs.sh.
 add_executable(match_fpfh match_fpfh.cpp)
-target_link_libraries(match_fpfh PRIVATE pcl_sgsoft_baselines)
+target_link_libraries(match_fpfh PRIVATE pcl_sgsoft_baselines CLI11::CLI11)
 
 # Recall and cost of the coarse-to-fine search through working proxies against exact search.
 add_executable(lifted_recall lifted_recall.cpp)
-target_link_libraries(lifted_recall PRIVATE pcl_sgsoft)
+target_link_libraries(lifted_recall PRIVATE pcl_sgsoft CLI11::CLI11)
 
 # Google Benchmark: geodesics against vertex count (needs the test shapes).
 find_package(benchmark REQUIRED)

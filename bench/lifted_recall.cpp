@@ -9,6 +9,8 @@
 #include <pcl_sgsoft/model/shape_inputs.h>
 #include <pcl_sgsoft/registration/lifted_map.h>
 
+#include <CLI/CLI.hpp>
+
 #include <chrono>
 #include <iostream>
 
@@ -17,30 +19,23 @@ using namespace pcl::sgsoft;
 int
 main (int argc, char** argv)
 {
-  if (argc < 3)
-  {
-    std::cerr << "usage: lifted_recall SRC TGT [--model FILE] [--working-resolution N] [--samples K]\n";
-    return 2;
-  }
-  std::string model_path = defaultModelPath ();
+  CLI::App app{"Recall and cost of the coarse-to-fine search through working proxies against exact search.",
+               "lifted_recall"};
+  std::string source_path, target_path, model_path = defaultModelPath ();
   WorkingResolutionOptions working;
   int samples = 2000;
-  for (int i = 3; i + 1 < argc; i += 2)
-  {
-    const std::string a = argv[i];
-    if (a == "--model")
-      model_path = argv[i + 1];
-    else if (a == "--working-resolution")
-      working.vertices = std::stoi (argv[i + 1]);
-    else if (a == "--samples")
-      samples = std::stoi (argv[i + 1]);
-  }
+  app.add_option ("SRC", source_path, "Source shape")->required ();
+  app.add_option ("TGT", target_path, "Target shape")->required ();
+  app.add_option ("--model", model_path, "Model file")->capture_default_str ();
+  app.add_option ("--working-resolution", working.vertices, "Proxy size")->capture_default_str ()->check (CLI::PositiveNumber);
+  app.add_option ("--samples", samples, "Source vertices checked against exact search")->capture_default_str ()->check (CLI::PositiveNumber);
+  CLI11_PARSE (app, argc, argv);
   try
   {
     const auto model = SGSoftModel::load (model_path);
     ValidationOptions load;
     load.allow_components = true;
-    const Surface source = loadSurface (argv[1], load), target = loadSurface (argv[2], load);
+    const Surface source = loadSurface (source_path, load), target = loadSurface (target_path, load);
     auto described = [&] (const Surface& s, WorkingProxy& proxy) {
       proxy = buildWorkingProxy (s, working);
       const DescriptorMatrix at_proxy = model->describe (computeShapeInputs (proxy.surface, model->config ().inputs));
@@ -59,7 +54,7 @@ main (int argc, char** argv)
     const double recall = liftedSearchRecall (a, b, lifted.index, samples);
     const double exact_seconds = std::chrono::duration<double> (Clock::now () - exact_start).count ();
     const int k = std::min (samples, source.numVertices ());
-    std::cout << argv[1] << " (" << source.numVertices () << ", proxy " << sp.surface.numVertices () << ") -> " << argv[2]
+    std::cout << source_path << " (" << source.numVertices () << ", proxy " << sp.surface.numVertices () << ") -> " << target_path
               << " (" << target.numVertices () << ", proxy " << tp.surface.numVertices () << "): coarse-to-fine search "
               << seconds << " s for all " << source.numVertices () << " vertices; recall@1 against exact search "
               << recall << " on " << k << " vertices; exact search " << exact_seconds / k * source.numVertices ()

@@ -7,6 +7,8 @@
 #include <pcl_sgsoft/mesh/surface_io.h>
 #include <pcl_sgsoft/mesh/surface_properties.h>
 
+#include <CLI/CLI.hpp>
+
 #include <chrono>
 #include <fstream>
 #include <iostream>
@@ -17,28 +19,21 @@ using namespace pcl::sgsoft;
 int
 main (int argc, char** argv)
 {
-  if (argc < 3)
-  {
-    std::cerr << "usage: match_fpfh SRC TGT [--map OUT] [--radius R]\n";
-    return 2;
-  }
-  std::string map_path;
+  CLI::App app{"PCL FPFH matching of a pair, with sgsoft_match's loading and map format.", "match_fpfh"};
+  std::string source_path, target_path, map_path;
   MethodOptions options;
-  for (int i = 3; i + 1 < argc; i += 2)
-  {
-    const std::string a = argv[i];
-    if (a == "--map")
-      map_path = argv[i + 1];
-    else if (a == "--radius")
-      options.radius = std::stod (argv[i + 1]);
-  }
+  app.add_option ("SRC", source_path, "Source shape")->required ();
+  app.add_option ("TGT", target_path, "Target shape")->required ();
+  app.add_option ("--map", map_path, "Write the map: one line per source vertex, its target vertex");
+  app.add_option ("--radius", options.radius, "Support radius in units of sqrt(area) (0: the tuned default)")->capture_default_str ();
+  CLI11_PARSE (app, argc, argv);
   try
   {
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now ();
     ValidationOptions load;
     load.allow_components = true;
-    const Surface source = loadSurface (argv[1], load), target = loadSurface (argv[2], load);
+    const Surface source = loadSurface (source_path, load), target = loadSurface (target_path, load);
     const auto loaded = Clock::now ();
     const FpfhMethod fpfh (options);
     const DescriptorMatrix ds = fpfh.compute (source), dt = fpfh.compute (target);
@@ -46,7 +41,7 @@ main (int argc, char** argv)
     const auto nn = exactNearestNeighbours (ds, dt, DescriptorMetric::Euclidean);
     const auto matched = Clock::now ();
     auto sec = [] (auto a, auto b) { return std::chrono::duration<double> (b - a).count (); };
-    std::cout << "fpfh " << argv[1] << " (" << source.numVertices () << ") -> " << argv[2] << " ("
+    std::cout << "fpfh " << source_path << " (" << source.numVertices () << ") -> " << target_path << " ("
               << target.numVertices () << "): load " << sec (start, loaded) << " s, descriptors "
               << sec (loaded, described) << " s, matching " << sec (described, matched) << " s\n";
     if (!map_path.empty ())

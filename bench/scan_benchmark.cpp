@@ -94,7 +94,9 @@ main (int argc, char** argv)
     std::filesystem::create_directories (work);
     const std::string dir = data + "/FAUST_r/vtx_5k";
     registerPclBaselines ();
-    const std::vector<std::string> models{"human", "zero_shot"};
+    // Each model is loaded once for the whole run.
+    const std::vector<std::pair<std::string, sgsoft_apps::LazyModel>> models{
+        {"human", sgsoft_apps::LazyModel ("models/human.sgsoft")}, {"zero_shot", sgsoft_apps::LazyModel ("models/zero_shot.sgsoft")}};
     std::map<std::string, std::map<int, std::vector<double>>> errors; // method -> views -> per pair
     std::map<int, std::vector<double>> seen;                          // views -> fraction of common points seen
     for (int p = 0; p < pairs; ++p)
@@ -118,11 +120,10 @@ main (int argc, char** argv)
         const auto score = [&] (const std::string& method, const std::vector<int>& map) {
           errors[method][views].push_back (100 * mean (geodesicErrors (distances, sqrt_area, map, scan_gt, target_gt)));
         };
-        for (const auto& model : models)
+        for (const auto& [name, model] : models)
         {
-          const sgsoft_apps::LazyModel lazy ("models/" + model + ".sgsoft");
-          const auto m = sgsoft_apps::matchFiles (scan_path, target_path, lazy, DenseMapOptions (), sgsoft_apps::Directions::Forward);
-          score ("SGSoft " + model, m.source_to_target);
+          const auto m = sgsoft_apps::matchFiles (scan_path, target_path, model, DenseMapOptions (), sgsoft_apps::Directions::Forward);
+          score ("SGSoft " + name, m.source_to_target);
         }
         for (const char* baseline : {"fpfh", "shot"})
         {

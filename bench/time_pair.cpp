@@ -10,6 +10,8 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <CLI/CLI.hpp>
+
 #include <chrono>
 #include <future>
 #include <iostream>
@@ -21,25 +23,18 @@ using Clock = std::chrono::steady_clock;
 int
 main (int argc, char** argv)
 {
-  if (argc < 3)
-  {
-    std::cerr << "usage: time_pair SRC TGT [--model FILE] [--repeat N]\n";
-    return 2;
-  }
-  std::string model_path = defaultModelPath ();
+  CLI::App app{"One pair from loaded meshes to the map, repeated: the median split.", "time_pair"};
+  std::string source_path, target_path, model_path = defaultModelPath ();
   int repeat = 5;
-  for (int i = 3; i + 1 < argc; i += 2)
-  {
-    const std::string a = argv[i];
-    if (a == "--model")
-      model_path = argv[i + 1];
-    else if (a == "--repeat")
-      repeat = std::stoi (argv[i + 1]);
-  }
+  app.add_option ("SRC", source_path, "Source shape")->required ();
+  app.add_option ("TGT", target_path, "Target shape")->required ();
+  app.add_option ("--model", model_path, "Model file")->capture_default_str ();
+  app.add_option ("--repeat", repeat, "Runs (the median is printed)")->capture_default_str ()->check (CLI::PositiveNumber);
+  CLI11_PARSE (app, argc, argv);
   try
   {
     const auto model = SGSoftModel::load (model_path);
-    const Surface src = loadSurface (argv[1]), tgt = loadSurface (argv[2]);
+    const Surface src = loadSurface (source_path), tgt = loadSurface (target_path);
     std::map<std::string, std::vector<double>> t;
     for (int r = 0; r < repeat; ++r)
     {
@@ -81,7 +76,7 @@ main (int argc, char** argv)
       (void) refined;
       (void) end;
     }
-    std::cout << "pair " << argv[1] << " (" << src.numVertices () << " vertices) -> " << argv[2] << " ("
+    std::cout << "pair " << source_path << " (" << src.numVertices () << " vertices) -> " << target_path << " ("
               << tgt.numVertices () << " vertices), model " << model_path << " (" << model->parameterCount ()
               << " parameters), " << repeat << " runs, medians in seconds:\n";
     for (auto& [name, v] : t)
