@@ -41,12 +41,6 @@ sgemm ()
 
 } // namespace
 
-bool
-blasProductAvailable ()
-{
-  return sgemm () != nullptr;
-}
-
 void
 productWithTransposed (const float* a, int rows, const float* b, int cols, int depth, float* out)
 {

@@ -13,9 +13,5 @@ namespace sgsoft {
 void
 productWithTransposed (const float* a, int rows, const float* b, int cols, int depth, float* out);
 
-/** Whether productWithTransposed() runs on a BLAS (false: Eigen's product). Loads it if needed. */
-bool
-blasProductAvailable ();
-
 } // namespace sgsoft
 } // namespace pcl

@@ -123,7 +123,7 @@ struct OffsetMoments
     ++count;
     first += w * v;
     second.noalias () += (w * v) * v.transpose ();
-    // Only the 10 distinct entries i <= j <= k are summed; symmetrised() fills in the rest.
+    // Only the 10 distinct entries i <= j <= k are summed; symmetrise() fills in the rest.
     for (int i = 0; i < 3; ++i)
       for (int j = i; j < 3; ++j)
       {

@@ -1,3 +1,4 @@
+#include <pcl_sgsoft/descriptors/laplacian.h>
 #include <pcl_sgsoft/mesh/surface_properties.h>
 #include <pcl_sgsoft/registration/deformation_transfer.h>
 
@@ -86,9 +87,8 @@ transferDeformation (const Surface& source_rest, const Surface& source_posed, co
   const Eigen::VectorXd areas = faceAreas (target_rest);
 
   // Normal equations of sum_f a_f |sum_i grad(phi_i) x_i^T - P_f T_f^T|^2: the cotangent
-  // stiffness K (from the hat-function gradients) and, per vertex, sum_f a_f grad(phi_i)^T W_f.
-  std::vector<Eigen::Triplet<double>> k;
-  k.reserve (static_cast<std::size_t> (target_rest.numFaces ()) * 9);
+  // stiffness (sum_f a_f grad(phi_i) . grad(phi_j)) and, per vertex, sum_f a_f grad(phi_i)^T W_f.
+  const Laplacian laplacian = cotangentLaplacian (target_rest);
   Vertices rhs = Vertices::Zero (n, 3);
   for (int f = 0; f < target_rest.numFaces (); ++f)
   {
@@ -108,20 +108,13 @@ transferDeformation (const Surface& source_rest, const Surface& source_posed, co
     const Eigen::Matrix3d tangent = Eigen::Matrix3d::Identity () - normal * normal.transpose ();
     const Eigen::Matrix3d wanted = tangent * gradient.transpose (); // rows: directions, columns: coordinates
     for (int a = 0; a < 3; ++a)
-    {
-      const int i = target_rest.faces (f, a);
-      rhs.row (i) += areas[f] * grad[a].transpose () * wanted;
-      for (int b = 0; b < 3; ++b)
-        k.emplace_back (i, target_rest.faces (f, b), areas[f] * grad[a].dot (grad[b]));
-    }
+      rhs.row (target_rest.faces (f, a)) += areas[f] * grad[a].transpose () * wanted;
   }
-  Eigen::SparseMatrix<double> stiffness (n, n);
-  stiffness.setFromTriplets (k.begin (), k.end ());
   // The system fixes the shape up to a translation: a tiny mass term makes it definite, and the
   // translation is set afterwards.
-  const Eigen::VectorXd mass = vertexAreas (target_rest);
-  const double ridge = 1e-9 * stiffness.diagonal ().sum () / std::max (1e-300, mass.sum ());
-  Eigen::SparseMatrix<double> system = stiffness;
+  const Eigen::VectorXd& mass = laplacian.mass;
+  const double ridge = 1e-9 * laplacian.stiffness.diagonal ().sum () / std::max (1e-300, mass.sum ());
+  Eigen::SparseMatrix<double> system = laplacian.stiffness;
   for (int i = 0; i < n; ++i)
     system.coeffRef (i, i) += ridge * mass[i];
   const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver (system);
