@@ -67,8 +67,12 @@ main (int argc, char** argv)
       lap ("6 signatures", start);
       const auto local = localFrameDescriptors (unit, o.local);
       lap ("7 local frames", start);
-      const auto inputs = computeShapeInputs (unit, o);
+      ShapeInputTimings stages;
+      const auto inputs = computeShapeInputs (unit, o, &stages);
       lap ("8 inputs, as the library computes them (wall, stages side by side)", start);
+      t["8c of which geodesic stage (its own wall)"].push_back (stages.geodesics);
+      t["8d of which spectral stage (its own wall)"].push_back (stages.spectral);
+      t["8e of which local-frame stage (its own wall)"].push_back (stages.local);
       if (o.centre_directions)
         (void) centreDirections (unit, inputs.centres, inputs.centre_distances);
       lap ("8a of which centre directions", start);

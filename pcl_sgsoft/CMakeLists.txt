@@ -15,6 +15,7 @@ add_library(pcl_sgsoft SHARED
   src/mesh/vertex_colours.cpp
   src/geodesics/geodesic_solver.cpp
   src/geodesics/heat_method.cpp
+  src/geodesics/heat_operators.cpp
   src/geodesics/graph_geodesics.cpp
   src/geodesics/farthest_point_sampling.cpp
   src/geodesics/grouping.cpp

@@ -3,7 +3,10 @@
 
 #include <pcl_sgsoft/geodesics/graph_geodesics.h>
 #include <pcl_sgsoft/geodesics/heat_method.h>
+#include <pcl_sgsoft/mesh/cgal_conversions.h>
 #include <pcl_sgsoft/mesh/surface_error.h>
+
+#include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
 
 #include <gtest/gtest.h>
 
@@ -31,6 +34,42 @@ meanRelativeError (const Eigen::VectorXd& d, const Surface& s, Exact exact, doub
 }
 
 } // namespace
+
+/** CGAL's own heat method from the same sources (the library reuses its formulas with every
+ * per-surface quantity computed once). */
+template <typename Mode> Eigen::VectorXd
+cgalHeatDistances (const Surface& s, const std::vector<int>& sources)
+{
+  const CgalMesh mesh = toCgalMesh (s);
+  CGAL::Heat_method_3::Surface_mesh_geodesic_distances_3<CgalMesh, Mode> cgal (mesh);
+  for (int v : sources)
+    cgal.add_source (CgalMesh::Vertex_index (static_cast<CgalMesh::size_type> (v)));
+  auto distance = const_cast<CgalMesh&> (mesh).add_property_map<CgalMesh::Vertex_index, double> ("v:d", 0.0).first;
+  cgal.estimate_geodesic_distances (distance);
+  Eigen::VectorXd d (s.numVertices ());
+  for (auto v : mesh.vertices ())
+    d[v.idx ()] = distance[v];
+  return d;
+}
+
+TEST (HeatMethod, AgreesWithCgalToRounding)
+{
+  // A bumpy closed shape (whose triangles the intrinsic Delaunay step flips) and an open grid
+  // (border edges weigh in the time step), from one source and from two.
+  for (const Surface& s : {sgsoft_test::makeBumpyShape (3000), sgsoft_test::makeGrid (30, 20, 0.05)})
+    for (const std::vector<int>& sources : {std::vector<int>{7}, std::vector<int>{3, 250}})
+    {
+      HeatMethodOptions direct;
+      direct.intrinsic_delaunay = false;
+      const Eigen::VectorXd idt = HeatMethodGeodesics (s).distancesFrom (sources);
+      const Eigen::VectorXd plain = HeatMethodGeodesics (s, direct).distancesFrom (sources);
+      const Eigen::VectorXd cgal_idt = cgalHeatDistances<CGAL::Heat_method_3::Intrinsic_Delaunay> (s, sources);
+      const Eigen::VectorXd cgal_plain = cgalHeatDistances<CGAL::Heat_method_3::Direct> (s, sources);
+      EXPECT_LT ((idt - cgal_idt).cwiseAbs ().maxCoeff (), 1e-9 * cgal_idt.maxCoeff ());
+      EXPECT_LT ((plain - cgal_plain).cwiseAbs ().maxCoeff (), 1e-9 * cgal_plain.maxCoeff ());
+      EXPECT_GT ((idt - plain).cwiseAbs ().maxCoeff (), 1e-6 * cgal_idt.maxCoeff ()) << "the two modes should differ";
+    }
+}
 
 TEST (HeatMethod, SphereMatchesGreatCircleDistances)
 {

@@ -4,7 +4,9 @@
 #include <pcl_sgsoft/mesh/surface_validation.h>
 #include <pcl_sgsoft/mesh/vertex_split.h>
 
-#include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h>
+#include "heat_operators.h"
+
+#include <CGAL/Heat_method_3/Surface_mesh_geodesic_distances_3.h> // its intrinsic Delaunay triangulation
 
 #include <algorithm>
 #include <limits>
@@ -12,9 +14,45 @@
 namespace pcl {
 namespace sgsoft {
 
-namespace hm = CGAL::Heat_method_3;
-using DirectSolver = hm::Surface_mesh_geodesic_distances_3<CgalMesh, hm::Direct>;
-using IntrinsicDelaunaySolver = hm::Surface_mesh_geodesic_distances_3<CgalMesh, hm::Intrinsic_Delaunay>;
+namespace {
+
+using IntrinsicDelaunay = CGAL::Heat_method_3::Intrinsic_Delaunay_triangulation_3<CgalMesh, CgalKernel>;
+
+/** The faces of a CGAL mesh, corners in CGAL's order, with positions point_of(halfedge)
+ * (the halfedge's target), and the mean edge length the heat method's time step comes from
+ * (as CGAL sums it: each interior edge half from either side, border edges whole). */
+template <typename PointOf>
+std::vector<HeatFace>
+heatFaces (const CgalMesh& mesh, const PointOf& point_of, double& mean_edge_length)
+{
+  std::vector<HeatFace> faces;
+  faces.reserve (mesh.number_of_faces ());
+  double edge_sum = 0.0;
+  for (auto f : mesh.faces ())
+  {
+    HeatFace face;
+    auto h = mesh.halfedge (f);
+    for (int c = 0; c < 3; ++c, h = mesh.next (h))
+    {
+      face.vertex[c] = static_cast<int> (mesh.target (h).idx ());
+      face.point[c] = point_of (h);
+    }
+    for (int c = 0; c < 3; ++c, h = mesh.next (h))
+      edge_sum += (mesh.is_border (mesh.opposite (h)) ? 1.0 : 0.5) *
+                  (point_of (h) - point_of (mesh.prev (h))).norm ();
+    faces.push_back (face);
+  }
+  mean_edge_length = edge_sum / static_cast<double> (mesh.number_of_edges ());
+  return faces;
+}
+
+Eigen::Vector3d
+toEigen (const CgalKernel::Point_3& p)
+{
+  return {p.x (), p.y (), p.z ()};
+}
+
+} // namespace
 
 /* The CGAL mesh differs from the input surface in two ways, both undone here:
  * non-manifold vertices are split into one copy per fan (CGAL's halfedge mesh
@@ -25,16 +63,12 @@ using IntrinsicDelaunaySolver = hm::Surface_mesh_geodesic_distances_3<CgalMesh, 
  * the straight gap. More than 5% of the vertices left out is an error. */
 struct HeatMethodGeodesics::Impl
 {
-  CgalMesh mesh;
-  CgalMesh::Property_map<CgalMesh::Vertex_index, double> distance;
   int input_vertices = 0;
   std::vector<int> input_of;                  // CGAL vertex -> input vertex
   std::vector<std::vector<int>> cgal_of;      // input vertex -> its CGAL vertices (empty when isolated)
   std::vector<int> anchor;                    // input vertex -> nearest input vertex with CGAL copies
   std::vector<double> gap;                    // straight distance to that anchor (0 when not isolated)
-  // The CGAL solver keeps a reference to the mesh, so both live here.
-  std::unique_ptr<DirectSolver> direct;
-  std::unique_ptr<IntrinsicDelaunaySolver> idt;
+  std::unique_ptr<PrefactoredHeatMethod> solver; // on CGAL's vertex indices
 };
 
 HeatMethodGeodesics::HeatMethodGeodesics (const Surface& surface, const HeatMethodOptions& options)
@@ -106,14 +140,28 @@ HeatMethodGeodesics::HeatMethodGeodesics (const Surface& surface, const HeatMeth
     m.anchor[static_cast<std::size_t> (v)] = m.input_of[static_cast<std::size_t> (nearest)];
   }
 
-  m.mesh = toCgalMesh (used);
-  m.distance = m.mesh.add_property_map<CgalMesh::Vertex_index, double> ("v:sgsoft_distance", 0.0).first;
+  const CgalMesh mesh = toCgalMesh (used);
   try
   {
+    double mean_edge_length = 0.0;
+    std::vector<HeatFace> faces;
     if (options.intrinsic_delaunay)
-      m.idt.reset (new IntrinsicDelaunaySolver (m.mesh));
+    {
+      // CGAL flips the edges of a copy to intrinsic Delaunay and lays each face out in its plane.
+      const IntrinsicDelaunay idt (mesh);
+      const CgalMesh& flipped = idt.triangle_mesh ();
+      faces = heatFaces (flipped, [&] (CgalMesh::Halfedge_index h) {
+        const auto& p = get (idt.hcmap (), h);
+        return Eigen::Vector3d (p.first, p.second, 0.0);
+      }, mean_edge_length);
+      for (HeatFace& f : faces)
+        for (int& v : f.vertex)
+          v = static_cast<int> (idt.v2v.at (CgalMesh::Vertex_index (static_cast<CgalMesh::size_type> (v))).idx ());
+    }
     else
-      m.direct.reset (new DirectSolver (m.mesh));
+      faces = heatFaces (mesh, [&] (CgalMesh::Halfedge_index h) { return toEigen (mesh.point (mesh.target (h))); },
+                         mean_edge_length);
+    m.solver.reset (new PrefactoredHeatMethod (used.numVertices (), faces, mean_edge_length));
   }
   catch (const std::exception& e)
   {
@@ -133,29 +181,25 @@ Eigen::VectorXd
 HeatMethodGeodesics::distancesFrom (const std::vector<int>& sources) const
 {
   checkSources (sources);
-  Impl& m = *impl_;
-  auto run = [&] (auto& solver) {
-    solver.clear_sources ();
-    for (int s : sources)
-      for (int c : m.cgal_of[static_cast<std::size_t> (m.anchor[static_cast<std::size_t> (s)])])
-        solver.add_source (CgalMesh::Vertex_index (static_cast<CgalMesh::size_type> (c)));
-    solver.estimate_geodesic_distances (m.distance);
-  };
-  if (m.idt)
-    run (*m.idt);
-  else
-    run (*m.direct);
+  const Impl& m = *impl_;
+  std::vector<int> cgal_sources;
+  for (int s : sources)
+    for (int c : m.cgal_of[static_cast<std::size_t> (m.anchor[static_cast<std::size_t> (s)])])
+      cgal_sources.push_back (c);
+  std::sort (cgal_sources.begin (), cgal_sources.end ());
+  cgal_sources.erase (std::unique (cgal_sources.begin (), cgal_sources.end ()), cgal_sources.end ());
+  const Eigen::VectorXd cgal_distance = m.solver->distancesFrom (cgal_sources);
   // A split vertex is as far as the nearest of its copies.
   Eigen::VectorXd d = Eigen::VectorXd::Constant (numVertices (), std::numeric_limits<double>::infinity ());
-  for (auto v : m.mesh.vertices ())
+  for (std::size_t v = 0; v < m.input_of.size (); ++v)
   {
-    double& out = d[m.input_of[static_cast<std::size_t> (v.idx ())]];
-    out = std::min (out, m.distance[v]);
+    double& out = d[m.input_of[v]];
+    out = std::min (out, cgal_distance[static_cast<Eigen::Index> (v)]);
   }
   for (int v = 0; v < numVertices (); ++v)
     if (m.cgal_of[static_cast<std::size_t> (v)].empty ())
       d[v] = d[m.anchor[static_cast<std::size_t> (v)]] + m.gap[static_cast<std::size_t> (v)];
-  // CGAL marks vertices it could not reach with the largest double.
+  // A vertex the heat did not reach is left at the largest double (or NaN).
   if (!(d.array () < 1e300).all ())
     throw SurfaceError ("heat method: " + std::to_string ((d.array () >= 1e300).count ()) +
                         " vertices unreachable from the sources");

@@ -90,16 +90,19 @@ inputsOfReferencedVertices (const Surface& surface, const ShapeInputOptions& o, 
   const int n = unit.numVertices ();
   ShapeInputs in;
 
-  // The geodesic stage and the spectral + local stage are independent: they run side by side.
+  // The geodesic, spectral and local stages are independent: they run side by side (the
+  // spectral one is the longest; the local frames share their core with the geodesics).
   DescriptorMatrix hks, wks, local;
   Eigenpairs eig;
-  auto spectral_and_local = std::async (std::launch::async, [&] {
-    auto start = std::chrono::steady_clock::now ();
+  auto spectral = std::async (std::launch::async, [&] {
+    const auto start = std::chrono::steady_clock::now ();
     eig = smallestEigenpairs (surfaceLaplacian (unit), o.spectral.eigenpairs);
     hks = heatKernelSignature (eig, o.spectral).array ().max (1e-12f).log ().matrix ();
     wks = waveKernelSignature (eig, o.spectral).array ().max (1e-12f).log ().matrix ();
     t.spectral = secondsSince (start);
-    start = std::chrono::steady_clock::now ();
+  });
+  auto local_frames = std::async (std::launch::async, [&] {
+    const auto start = std::chrono::steady_clock::now ();
     local = localFrameDescriptors (unit, o.local);
     t.local = secondsSince (start);
   });
@@ -122,7 +125,11 @@ inputsOfReferencedVertices (const Surface& surface, const ShapeInputOptions& o, 
       in.centre_distances (a, b) = a == b ? 0.0f : std::max (0.0f, 0.5f * (fps.distances (a, in.centres[b]) +
                                                                           fps.distances (b, in.centres[a])));
   t.geodesics = secondsSince (start);
-  spectral_and_local.get (); // rethrows what the other stage threw
+  // Both are waited for before either rethrows what it threw (the stages share this frame).
+  spectral.wait ();
+  local_frames.wait ();
+  spectral.get ();
+  local_frames.get ();
 
   in.features.resize (n, hks.cols () + wks.cols () + local.cols ());
   in.features << hks, wks, local;
