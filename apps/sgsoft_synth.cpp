@@ -1,4 +1,4 @@
-// sgsoft_synth --out DIR [--makehuman DIR] [--count N] [--seed S] [--rest] [--remesh EDGE]
+// sgsoft_synth --out DIR [--makehuman DIR] [--count N] [--seed S] [--rest] [--variety wide|narrow] [--remesh EDGE]
 //              [--points N] [--grid FILE.png] [--columns C] [--vts] [--bvh POSE.bvh]
 // Generates random MakeHuman bodies (shape and pose; --bvh: the first frame of a BVH pose
 // such as MakeHuman's poses/benchmark.bvh instead of random poses), each written as DIR/human_NNNN.off with
@@ -22,6 +22,7 @@
 #include <pcl_sgsoft/atomic_file.h>
 #include <pcl_sgsoft/mesh/surface_io.h>
 #include <pcl_sgsoft/synth/augmentation.h>
+#include <pcl_sgsoft/synth/body_sampler.h>
 #include <pcl_sgsoft/synth/human_generator.h>
 #include <pcl_sgsoft/synth/human_template.h>
 #include <pcl_sgsoft/train/train_config.h>
@@ -76,7 +77,7 @@ buildTrainingSet (const std::string& config_path, const std::string& cache)
 /** What the --out mode is asked for. */
 struct BodyOptions
 {
-  std::string out, grid, makehuman, bvh;
+  std::string out, grid, makehuman, bvh, variety = "wide";
   int count = 16, columns = 8;
   unsigned long long seed = 1;
   bool rest = false, vts = false;
@@ -166,11 +167,12 @@ generateBodies (const BodyOptions& o)
   const VertexColours template_colours = coordinateColours (template_rest);
   const std::vector<int> body_parts = skinningPartLabels (*assets);
   GeneratedBodies bodies;
+  const BodySampler sampler (bodyVarietyFromName (o.variety), o.makehuman);
   std::mt19937_64 rng (o.seed);
   for (int k = 0; k < o.count; ++k)
   {
-    const HumanShape shape = HumanGenerator::randomShape (rng);
-    const HumanPose pose = !o.bvh.empty () ? readBvhPose (o.bvh) : o.rest ? HumanPose () : HumanGenerator::randomPose (rng);
+    const HumanShape shape = sampler.shape (rng);
+    const HumanPose pose = !o.bvh.empty () ? readBvhPose (o.bvh) : o.rest ? HumanPose () : sampler.pose (rng);
     AnchoredSurface body = anchorToItself (generator.generate (shape, pose));
     if (o.remesh > 0)
       body = remeshIsotropic (body, o.remesh * std::uniform_real_distribution<double> (0.9, 1.1) (rng));
@@ -221,6 +223,11 @@ main (int argc, char** argv)
   app.add_option ("--count", o.count, "Bodies")->capture_default_str ()->check (CLI::PositiveNumber);
   app.add_option ("--seed", o.seed, "Random seed")->capture_default_str ();
   app.add_flag ("--rest", o.rest, "Rest pose instead of random poses");
+  app.add_option ("--variety", o.variety,
+                  "Distribution of shapes and poses: wide (full slider ranges; standing, walking, sitting, crouching, "
+                  "bending, arms crossed, dance-like and BVH poses) or narrow (the shipped models' training bodies)")
+      ->check (CLI::IsMember ({"wide", "narrow"}))
+      ->capture_default_str ();
   app.add_option ("--remesh", o.remesh, "Isotropic remeshing edge length, in units of sqrt(area) (x a random 0.9-1.1)");
   app.add_option ("--grid", o.grid, "Render all bodies into one PNG (needs a display: xvfb-run -a)");
   app.add_option ("--columns", o.columns, "Columns of the grid")->capture_default_str ()->check (CLI::PositiveNumber);

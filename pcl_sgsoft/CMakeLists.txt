@@ -59,6 +59,7 @@ add_library(pcl_sgsoft SHARED
   src/eval/report.cpp
   src/synth/makehuman_assets.cpp
   src/synth/human_generator.cpp
+  src/synth/body_sampler.cpp
   src/synth/augmentation.cpp
   src/synth/human_template.cpp
   src/synth/virtual_scanner.cpp

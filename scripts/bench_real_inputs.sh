@@ -28,7 +28,7 @@ generate() { # name, sgsoft_synth options...
   local name=$1; shift
   if [ ! -f "$work/$name/human_0001.vts" ]; then
     rm -rf "${work:?}/$name"
-    $bin/sgsoft_synth --out "$work/$name" --count 2 --seed 7 --vts "$@" | tail -1
+    $bin/sgsoft_synth --out "$work/$name" --count 2 --seed 7 --variety narrow --vts "$@" | tail -1
   fi
 }
 generate fine --remesh 0.004

@@ -18,10 +18,10 @@ log "repository benchmark, $(date -u +%Y-%m-%d), $(nproc) cores, load before: $(
 
 if [ "$(ls "$work"/bodies/*.off 2>/dev/null | wc -l)" -ne "$count" ]; then
   rm -rf "$work/bodies"
-  $bin/sgsoft_synth --out "$work/bodies" --count "$count" --remesh 0.016 --seed 21 | tail -1
+  $bin/sgsoft_synth --out "$work/bodies" --count "$count" --remesh 0.016 --seed 21 --variety narrow | tail -1
 fi
 if [ ! -f "$work/queries/human_0001.off" ]; then
-  $bin/sgsoft_synth --out "$work/queries" --count 2 --remesh 0.016 --seed 999 | tail -1
+  $bin/sgsoft_synth --out "$work/queries" --count 2 --remesh 0.016 --seed 999 --variety narrow | tail -1
 fi
 ls "$work"/bodies/*.off | sed "s#^$work/##" > "$work/manifest.txt"
 template=examples/data/human_a.off

@@ -6,6 +6,7 @@
 #include <pcl_sgsoft/mesh/surface_properties.h>
 #include <pcl_sgsoft/mesh/surface_validation.h>
 #include <pcl_sgsoft/synth/augmentation.h>
+#include <pcl_sgsoft/synth/body_sampler.h>
 #include <pcl_sgsoft/synth/human_template.h>
 #include <pcl_sgsoft/train/synthetic_set.h>
 
@@ -74,6 +75,63 @@ TEST (HumanGenerator, BodiesAreClosedManifoldAndSeedReproducible)
   const double height = rest.vertices.col (1).maxCoeff () - rest.vertices.col (1).minCoeff ();
   EXPECT_GT (height, 14.0);
   EXPECT_LT (height, 20.0);
+}
+
+namespace {
+
+/** Coefficient of variation of \a values. */
+double
+spread (const std::vector<double>& v)
+{
+  const double m = std::accumulate (v.begin (), v.end (), 0.0) / static_cast<double> (v.size ());
+  double var = 0;
+  for (double x : v)
+    var += (x - m) * (x - m);
+  return std::sqrt (var / static_cast<double> (v.size ())) / m;
+}
+
+} // namespace
+
+TEST (BodySampler, WideShapesSpreadMoreThanNarrowOnes)
+{
+  // Rest-pose bodies: the wide sampler's builds (area over squared height: slim to heavy) spread more.
+  const HumanGenerator generator (assets ());
+  std::vector<double> build[2], height[2];
+  for (int variety = 0; variety < 2; ++variety)
+  {
+    const BodySampler sampler (variety == 0 ? BodyVariety::Narrow : BodyVariety::Wide, SGSOFT_TEST_MAKEHUMAN_DIR);
+    std::mt19937_64 rng (3);
+    for (int b = 0; b < 30; ++b)
+    {
+      const Surface body = generator.generate (sampler.shape (rng));
+      height[variety].push_back (body.vertices.col (1).maxCoeff () - body.vertices.col (1).minCoeff ());
+      build[variety].push_back (totalArea (body) / (height[variety].back () * height[variety].back ()));
+    }
+  }
+  EXPECT_GT (spread (build[1]), 1.2 * spread (build[0]));
+  EXPECT_GT (spread (height[1]), 0.8 * spread (height[0])) << "heights span their full range in both";
+  EXPECT_THROW (bodyVarietyFromName ("medium"), std::invalid_argument);
+}
+
+TEST (BodySampler, EveryPoseFamilyPosesAClosedBody)
+{
+  const HumanGenerator generator (assets ());
+  const BodySampler sampler (BodyVariety::Wide, SGSOFT_TEST_MAKEHUMAN_DIR);
+  const Surface rest = generator.generate (HumanShape ());
+  std::set<std::string> seen;
+  std::mt19937_64 rng (11);
+  for (int draw = 0; draw < 400 && seen.size () < poseFamilies ().size () + 1; ++draw)
+  {
+    std::string family;
+    const HumanPose pose = sampler.pose (rng, &family);
+    if (!seen.insert (family).second)
+      continue;
+    const Surface body = generator.generate (HumanShape (), pose);
+    EXPECT_TRUE (body.vertices.allFinite ()) << family;
+    EXPECT_TRUE (closedAndManifold (body)) << family;
+    EXPECT_GT ((body.vertices - rest.vertices).rowwise ().norm ().maxCoeff (), 0.5) << family << " moves the body";
+  }
+  EXPECT_EQ (seen.size (), poseFamilies ().size () + 1) << "every family and the BVH pose are drawn";
 }
 
 TEST (HumanGenerator, ShapeSlidersChangeTheBody)

@@ -6,6 +6,7 @@
 #include <pcl_sgsoft/mesh/surface_io.h>
 #include <pcl_sgsoft/mesh/surface_properties.h>
 #include <pcl_sgsoft/synth/augmentation.h>
+#include <pcl_sgsoft/synth/body_sampler.h>
 #include <pcl_sgsoft/synth/human_template.h>
 #include <pcl_sgsoft/train/input_cache.h>
 
@@ -34,6 +35,24 @@ withPointNoise (AnchoredSurface in, double sigma, std::mt19937_64& rng)
   for (int i = 0; i < in.surface.numVertices (); ++i)
     in.surface.vertices.row (i) += Eigen::RowVector3d (g (rng), g (rng), g (rng));
   return in;
+}
+
+/** A set's bodies come from one distribution: the folder records it (sets built before it was
+ * recorded are narrow) and refuses to be completed with another. */
+void
+checkSetVariety (const fs::path& dir, const std::string& variety)
+{
+  const fs::path record = dir / "body_variety";
+  std::string recorded = "narrow";
+  if (fs::exists (record))
+    std::ifstream (record) >> recorded;
+  else if (fs::exists (dir / "template.lookup") && variety != "narrow")
+    recorded = "narrow (built before the variety was recorded)";
+  else
+    writeFileAtomically (record.string (), [&] (std::ostream& out) { out << variety << "\n"; });
+  if (recorded != variety)
+    throw std::runtime_error (dir.string () + ": this synthetic set holds " + recorded + " bodies, the configuration asks for " +
+                              variety + " ones (use another set_dir)");
 }
 
 AnchoredSurface
@@ -136,6 +155,8 @@ buildSyntheticSet (const SyntheticSetOptions& o, const ShapeInputOptions* input_
   fs::create_directories (dir / "shapes");
   auto assets = std::make_shared<const MakeHumanAssets> (o.makehuman_dir);
   const HumanGenerator generator (assets);
+  const BodySampler sampler (bodyVarietyFromName (o.body_variety), o.makehuman_dir);
+  checkSetVariety (dir, o.body_variety);
   if (!fs::exists (dir / "template.lookup"))
   {
     std::cerr << "template: MakeHuman rest body decimated to " << o.template_vertices << " vertices ...\n";
@@ -151,8 +172,8 @@ buildSyntheticSet (const SyntheticSetOptions& o, const ShapeInputOptions* input_
   {
     // Each body has its own seed, so any body can be (re)built without the others.
     std::mt19937_64 rng (o.seed * 1000003ull + static_cast<std::uint64_t> (b));
-    const HumanShape shape = HumanGenerator::randomShape (rng);
-    const HumanPose pose = HumanGenerator::randomPose (rng);
+    const HumanShape shape = sampler.shape (rng);
+    const HumanPose pose = sampler.pose (rng);
     bool have_body = false;
     AnchoredSurface body;
     for (int k = 0; k < o.variants; ++k)

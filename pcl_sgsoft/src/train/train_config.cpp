@@ -1,4 +1,5 @@
 #include <pcl_sgsoft/train/train_config.h>
+#include <pcl_sgsoft/synth/body_sampler.h>
 
 #include "../json_fits.h"
 
@@ -148,6 +149,8 @@ readSyntheticSet (Reader& r, const nlohmann::json& o, SyntheticSetOptions& set)
   r.get (o, "validation_bodies", set.validation_bodies);
   r.get (o, "template_vertices", set.template_vertices);
   r.get (o, "set_seed", set.seed);
+  r.get (o, "body_variety", set.body_variety);
+  bodyVarietyFromName (set.body_variety); // refuses an unknown name while the configuration is read
 }
 
 void

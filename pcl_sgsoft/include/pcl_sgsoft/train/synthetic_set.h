@@ -24,6 +24,9 @@ struct SyntheticSetOptions
   int validation_bodies = 0; ///< further bodies, generated the same way, held back for validation
   int template_vertices = 5000;
   std::uint64_t seed = 1;
+  /** Shapes and poses of the bodies: "narrow" (the shipped models' sets, the default so that
+   * existing configurations rebuild the same files) or "wide" (see BodyVariety). */
+  std::string body_variety = "narrow";
 };
 
 /** \brief What variant \a k of a body is. Variants cycle through fourteen kinds: isotropic
