@@ -2,6 +2,8 @@
 // trains an SGSoft model (see configs/). --data replaces data.dataset; --out puts the
 // model (OUT/model.sgsoft) and checkpoints (OUT/checkpoints) under one folder.
 // A killed run resumes from its checkpoint directory when started again with the same command.
+// A configuration with "stages" (see loadTrainStages()) runs its curriculum in one command: each
+// stage in CHECKPOINTS/stageK, starting from the stage before; finished stages are skipped on a rerun.
 // sgsoft_train CONFIG.json --validate MODEL.sgsoft [--per-shape OUT.tsv]: the validation error of a
 // model file on the run's held-back training material (and each validation shape's, as name<TAB>error x100).
 // sgsoft_train --upgrade-model OLD.sgsoft NEW.sgsoft: rewrites a model file of the LibTorch
@@ -97,30 +99,61 @@ main (int argc, char** argv)
     }
     if (config_path.empty ())
       throw std::invalid_argument ("a CONFIG.json is needed (or --average)");
-    auto config = pcl::sgsoft::loadTrainConfig (config_path);
-    if (!cache.empty ())
-      config.data.cache_dir = cache;
-    if (config.data.cache_dir.empty ())
-      config.data.cache_dir = SGSOFT_DEFAULT_CACHE_DIR;
-    if (!validate_path.empty ())
-      return validate (config, validate_path, per_shape_path);
-    if (steps > 0)
-      config.steps = steps;
-    if (stop_after > 0)
-      config.stop_after = stop_after;
-    if (!data.empty ())
-      config.data.dataset = data;
-    if (!out.empty ())
+    auto stages = pcl::sgsoft::loadTrainStages (config_path);
+    if (stages.size () > 1 && steps > 0)
+      throw std::invalid_argument (config_path + ": --steps is for configurations without stages (set each stage's steps)");
+    for (auto& stage : stages)
     {
-      // Both the model and the checkpoints go under this folder.
-      config.output = out + "/model.sgsoft";
-      config.checkpoint_dir = out + "/checkpoints";
+      auto& config = stage.config;
+      if (!cache.empty ())
+        config.data.cache_dir = cache;
+      if (config.data.cache_dir.empty ())
+        config.data.cache_dir = SGSOFT_DEFAULT_CACHE_DIR;
+      if (steps > 0)
+        config.steps = steps;
+      if (stop_after > 0)
+        config.stop_after = stop_after;
+      if (!data.empty ())
+        config.data.dataset = data;
+      if (!out.empty ())
+      {
+        // Both the model and the checkpoints go under this folder.
+        config.output = out + "/model.sgsoft";
+        config.checkpoint_dir = out + "/checkpoints";
+      }
     }
-    const auto r = pcl::sgsoft::trainModel (config, restart);
-    std::cout << "trained " << r.steps << " steps in " << r.seconds << " s; loss " << r.first_loss << " -> "
-              << r.last_loss;
-    if (r.validation_error >= 0)
-      std::cout << "; validation error x100 " << 100.0 * r.validation_error;
-    std::cout << "\nmodel: " << r.model_path << "\n";
+    if (!validate_path.empty ())
+      return validate (stages.back ().config, validate_path, per_shape_path);
+    pcl::sgsoft::chainStages (stages);
+    for (std::size_t k = 0; k < stages.size (); ++k)
+    {
+      const auto& config = stages[k].config;
+      // A finished stage leaves a marker beside its checkpoints; a rerun goes on with the next.
+      const std::string done = config.checkpoint_dir + "/finished";
+      if (stages.size () > 1)
+      {
+        if (!restart && std::ifstream (done))
+        {
+          std::cout << stages[k].name << " (" << k + 1 << "/" << stages.size () << "): finished before, " << config.output
+                    << "\n";
+          continue;
+        }
+        std::cout << stages[k].name << " (" << k + 1 << "/" << stages.size () << "): " << config.steps << " steps\n";
+      }
+      const auto r = pcl::sgsoft::trainModel (config, restart);
+      std::cout << "trained " << r.steps << " steps in " << r.seconds << " s; loss " << r.first_loss << " -> "
+                << r.last_loss;
+      if (r.validation_error >= 0)
+        std::cout << "; validation error x100 " << 100.0 * r.validation_error;
+      std::cout << "\nmodel: " << r.model_path << "\n";
+      if (r.steps < config.steps)
+      {
+        std::cout << "stopped at step " << r.steps << " of " << config.steps
+                  << (stages.size () > 1 ? " in " + stages[k].name : std::string ()) << "; run the same command again to go on\n";
+        return;
+      }
+      if (stages.size () > 1)
+        pcl::sgsoft::writeFileAtomically (done, [&] (std::ostream& o) { o << r.model_path << "\n"; });
+    }
   });
 }

@@ -62,6 +62,14 @@ add_test(NAME smoke_training_config_runs
     -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke_training.cmake)
 set_tests_properties(smoke_training_config_runs PROPERTIES TIMEOUT 600)
 
+# A configuration with stages: one command runs its curriculum, a rerun skips finished stages.
+add_test(NAME smoke_training_stages_chain
+  COMMAND ${CMAKE_COMMAND}
+    -DTRAIN=$<TARGET_FILE:sgsoft_train> -DMAKE=$<TARGET_FILE:make_tiny_benchmark>
+    -DCONFIG=${CMAKE_SOURCE_DIR}/configs/smoke_stages.json -DWORK=${CMAKE_CURRENT_BINARY_DIR}/smoke_stages
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke_stages.cmake)
+set_tests_properties(smoke_training_stages_chain PROPERTIES TIMEOUT 600)
+
 # The library's folders depend on each other one way (the order is in the script and CONTRIBUTING.md).
 add_test(NAME library_dependency_order
   COMMAND ${CMAKE_COMMAND} -DSOURCE=${CMAKE_SOURCE_DIR}/pcl_sgsoft -P ${CMAKE_CURRENT_SOURCE_DIR}/dependency_order_check.cmake)

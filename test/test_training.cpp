@@ -263,6 +263,49 @@ TEST (Training, ScheduleAndSnapshotFieldsAreChecked)
   EXPECT_THROW (loadTrainConfig (dir + "/self.json"), std::runtime_error);
 }
 
+TEST (Training, StagesAreMergePatchesChainedIntoOneRun)
+{
+  const std::string dir = sgsoft_test::freshDirectory ("stages_config");
+  const std::string base = R"({"output": "m.sgsoft", "checkpoint_dir": "c", "lr": 0.002, "steps": 100,
+                                "data": {"dataset": "d", "template": "t", "train": ["a"]}, )";
+  sgsoft_test::writeText (dir + "/staged.json", base + R"("stages": [{"name": "first", "steps": 10},
+      {"lr": 0.0005, "model": {"inputs": {"centre_directions": true}}}, {"steps": 5, "init_model": "other.sgsoft"}]})");
+  auto stages = loadTrainStages (dir + "/staged.json");
+  ASSERT_EQ (stages.size (), 3u);
+  EXPECT_EQ (stages[0].name, "first");
+  EXPECT_EQ (stages[1].name, "stage 2");
+  EXPECT_EQ (stages[0].config.steps, 10);
+  EXPECT_EQ (stages[1].config.steps, 100) << "a stage keeps what it does not change";
+  EXPECT_DOUBLE_EQ (stages[1].config.lr, 0.0005);
+  EXPECT_FALSE (stages[0].config.model.inputs.centre_directions);
+  EXPECT_TRUE (stages[1].config.model.inputs.centre_directions) << "nested keys merge";
+  chainStages (stages);
+  EXPECT_EQ (stages[0].config.output, "c/stage1.sgsoft");
+  EXPECT_EQ (stages[0].config.checkpoint_dir, "c/stage1");
+  EXPECT_TRUE (stages[0].config.init_model.empty ());
+  EXPECT_EQ (stages[1].config.init_model, "c/stage1.sgsoft");
+  EXPECT_EQ (stages[2].config.init_model, "other.sgsoft") << "a stage's own init_model wins";
+  EXPECT_EQ (stages[2].config.output, "m.sgsoft");
+  EXPECT_EQ (stages[2].config.checkpoint_dir, "c/stage3");
+
+  EXPECT_THROW (loadTrainConfig (dir + "/staged.json"), std::runtime_error) << "stages are never silently ignored";
+  EXPECT_EQ (loadTrainStages (dir + "/staged.json").size (), 3u);
+  sgsoft_test::writeText (dir + "/own_output.json", base + R"("stages": [{"output": "x.sgsoft"}]})");
+  EXPECT_THROW (loadTrainStages (dir + "/own_output.json"), std::runtime_error);
+  sgsoft_test::writeText (dir + "/empty.json", base + R"("stages": []})");
+  EXPECT_THROW (loadTrainStages (dir + "/empty.json"), std::runtime_error);
+  sgsoft_test::writeText (dir + "/bad_stage.json", base + R"("stages": [{"lr": "fast"}]})");
+  try
+  {
+    loadTrainStages (dir + "/bad_stage.json");
+    FAIL () << "a bad field in a stage must be refused";
+  }
+  catch (const std::exception& e)
+  {
+    EXPECT_NE (std::string (e.what ()).find ("stage 1"), std::string::npos) << e.what ();
+  }
+}
+
 TEST (Training, AContinuationMayGainCentreDirectionsAndHoldTheOtherHandednessChannelsBack)
 {
   const auto first = smokeConfig (workDirectory () + "/i");

@@ -244,10 +244,12 @@ checkConfig (const std::string& path, const TrainConfig& c)
 
 } // namespace
 
+namespace {
+
+/** One configuration (no stages) from its JSON; \a path names it in messages. */
 TrainConfig
-loadTrainConfig (const std::string& path)
+trainConfigFromJson (const nlohmann::json& j, const std::string& path)
 {
-  const nlohmann::json j = readJson (path);
   TrainConfig c;
   Reader r;
   try
@@ -268,6 +270,67 @@ loadTrainConfig (const std::string& path)
   c.model.parts = c.data.parts;
   checkConfig (path, c);
   return c;
+}
+
+} // namespace
+
+TrainConfig
+loadTrainConfig (const std::string& path)
+{
+  const nlohmann::json j = readJson (path);
+  if (j.contains ("stages"))
+    throw std::runtime_error (path + ": a configuration with stages is read with loadTrainStages()");
+  return trainConfigFromJson (j, path);
+}
+
+std::vector<TrainStage>
+loadTrainStages (const std::string& path)
+{
+  const nlohmann::json j = readJson (path);
+  if (!j.contains ("stages"))
+    return {TrainStage{"", trainConfigFromJson (j, path)}};
+  const nlohmann::json& list = j["stages"];
+  if (!list.is_array () || list.empty ())
+    throw std::runtime_error (path + ": 'stages' must be a non-empty list of objects");
+  nlohmann::json base = j;
+  base.erase ("stages");
+  std::vector<TrainStage> stages;
+  for (std::size_t k = 0; k < list.size (); ++k)
+  {
+    const std::string where = path + ": stage " + std::to_string (k + 1);
+    if (!list[k].is_object ())
+      throw std::runtime_error (where + " is not an object");
+    nlohmann::json patch = list[k];
+    TrainStage stage;
+    stage.name = patch.value ("name", "stage " + std::to_string (k + 1));
+    patch.erase ("name");
+    for (const char* key : {"output", "checkpoint_dir"})
+      if (patch.contains (key))
+        throw std::runtime_error (where + ": '" + key + "' belongs to the whole configuration, not to a stage");
+    nlohmann::json merged = base;
+    merged.merge_patch (patch);
+    stage.config = trainConfigFromJson (merged, where);
+    stage.init_model_given = patch.contains ("init_model");
+    stages.push_back (std::move (stage));
+  }
+  return stages;
+}
+
+void
+chainStages (std::vector<TrainStage>& stages)
+{
+  if (stages.size () < 2)
+    return;
+  const std::string base_dir = stages.back ().config.checkpoint_dir, final_output = stages.back ().config.output;
+  for (std::size_t k = 0; k < stages.size (); ++k)
+  {
+    TrainConfig& c = stages[k].config;
+    const std::string stem = base_dir + "/stage" + std::to_string (k + 1);
+    c.checkpoint_dir = stem;
+    c.output = k + 1 == stages.size () ? final_output : stem + ".sgsoft";
+    if (k > 0 && !stages[k].init_model_given)
+      c.init_model = stages[k - 1].config.output;
+  }
 }
 
 } // namespace sgsoft

@@ -79,9 +79,30 @@ struct TrainConfig
 };
 
 /** \brief Reads a configuration file. Shape lists accept ranges "tr_reg_001..tr_reg_069".
- * \throws std::runtime_error naming the file and the bad field. */
+ * \throws std::runtime_error naming the file and the bad field (or when it has stages). */
 TrainConfig
 loadTrainConfig (const std::string& path);
+
+/** \brief One stage of a curriculum: the configuration with the stage's keys merged in. */
+struct TrainStage
+{
+  std::string name;
+  TrainConfig config;
+  bool init_model_given = false; ///< the stage names its own init_model (else it continues the stage before)
+};
+
+/** \brief A configuration's curriculum. A "stages" list holds JSON merge patches of the rest of
+ * the file (any key but output and checkpoint_dir, plus an optional "name"), run in turn; a
+ * file without one is a single stage. Call chainStages() before training.
+ * \throws std::runtime_error naming the file, the stage and the bad field. */
+std::vector<TrainStage>
+loadTrainStages (const std::string& path);
+
+/** \brief Wires stages into one run: stage k trains into checkpoint_dir/stageK (its model
+ * checkpoint_dir/stageK.sgsoft, the last one's the configuration's output) and starts from the
+ * model of the stage before unless it names an init_model. One stage: unchanged. */
+void
+chainStages (std::vector<TrainStage>& stages);
 
 /** \brief Expands "prefix001..prefix069" into the names in between (zero padding kept); other names pass through. */
 std::vector<std::string>
