@@ -91,6 +91,13 @@ main (int argc, char** argv)
   app.add_option ("--model", method_options.model_path, "SGSoft model file (default: the shipped default model)");
   app.add_option ("--threads", method_options.threads, "Threads")->capture_default_str ();
   app.add_option ("--random-rotation", options.random_rotation_seed, "Turn every shape by a random rotation from this seed");
+  std::vector<int> partial_views;
+  app.add_option ("--partial-views", partial_views,
+                  "Partial mode: each source shape scanned by a virtual depth sensor from this many views around its "
+                  "vertical (+y) axis and matched to the whole target; the error covers what the scan saw. A list "
+                  "(1,2,4) runs each in turn")
+      ->delimiter (',')
+      ->check (CLI::Range (1, 16));
   app.add_flag ("--quiet", quiet, "No progress lines");
   const std::string group = "Map refinement (every report also gives the raw maps' figures)";
   bool raw = false;
@@ -131,10 +138,17 @@ main (int argc, char** argv)
     for (const auto& dir : datasets)
     {
       const auto dataset = BenchmarkDataset::open (dir);
-      EvaluationOptions o = options;
-      if (!maps.empty ())
-        o.save_maps_dir = datasets.size () > 1 ? (fs::path (maps) / dataset.name).string () : maps;
-      results.push_back (evaluate (*method, dataset, o));
+      // Whole shapes, or the source shapes scanned from each number of views in turn.
+      const std::vector<int> runs = partial_views.empty () ? std::vector<int>{0} : partial_views;
+      for (int views : runs)
+      {
+        EvaluationOptions o = options;
+        o.partial_views = views;
+        const std::string name = dataset.name + (views > 0 ? "_views" + std::to_string (views) : std::string ());
+        if (!maps.empty ())
+          o.save_maps_dir = datasets.size () > 1 || runs.size () > 1 ? (fs::path (maps) / name).string () : maps;
+        results.push_back (evaluate (*method, dataset, o));
+      }
     }
     std::cout << markdownTable (results);
     if (!report.empty ())

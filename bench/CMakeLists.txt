@@ -24,6 +24,12 @@ if(TARGET sgsoft_app_support)
   target_link_libraries(scan_benchmark PRIVATE sgsoft_app_support pcl_sgsoft_baselines CLI11::CLI11)
 endif()
 
+# Rigid registration of overlapping single-view scans: SGSoft + RANSAC + ICP against FPFH +
+# SampleConsensusPrerejective + ICP (the pipelines of examples/scan_registration_pipeline.h).
+add_executable(scan_registration scan_registration.cpp)
+target_link_libraries(scan_registration PRIVATE pcl_sgsoft CLI11::CLI11 ${PCL_REGISTRATION_LIBRARIES}
+                      ${PCL_SAMPLE_CONSENSUS_LIBRARIES} ${PCL_FEATURES_LIBRARIES} ${PCL_FILTERS_LIBRARIES})
+
 # PCL FPFH matching of a pair, the baseline of scripts/bench_real_inputs.sh.
 add_executable(match_fpfh match_fpfh.cpp)
 target_link_libraries(match_fpfh PRIVATE pcl_sgsoft_baselines CLI11::CLI11)

@@ -81,11 +81,14 @@ main (int argc, char** argv)
 {
   CLI::App app{"Single-view and partial scans of FAUST_r test shapes matched to full shapes of the other subject.",
                "scan_benchmark"};
-  std::string data = "../shared/data", work = "build/scan_benchmark";
+  std::string data = "../shared/data", work = "build/scan_benchmark", split = "test";
   int pairs = 10;
   std::vector<int> view_counts{1, 2, 4};
   app.add_option ("--data", data, "Benchmark data folder")->capture_default_str ();
   app.add_option ("--pairs", pairs, "Scan-to-shape pairs (half from each subject)")->capture_default_str ()->check (CLI::Range (2, 20));
+  app.add_option ("--split", split, "test: FAUST_r's test subjects (8 onto 9 and back); train: subjects 0-7 (for choosing options)")
+      ->check (CLI::IsMember ({"test", "train"}))
+      ->capture_default_str ();
   app.add_option ("--views", view_counts, "View counts")->delimiter (',')->capture_default_str ();
   app.add_option ("--work", work, "Folder for the scans (PLY)")->capture_default_str ();
   CLI11_PARSE (app, argc, argv);
@@ -102,7 +105,11 @@ main (int argc, char** argv)
     for (int p = 0; p < pairs; ++p)
     {
       // Subject 8 scanned onto subject 9, then 9 onto 8, poses spread over the ten of each.
-      const int source_id = p % 2 == 0 ? 80 + p / 2 : 90 + p / 2, target_id = p % 2 == 0 ? 90 + (p / 2 + 3) % 10 : 80 + (p / 2 + 7) % 10;
+      // With --split train: subjects 0-7 (shapes 000-079), each scanned onto the next subject.
+      const int base = split == "train" ? 10 * (p % 8) : 0, next_subject = split == "train" ? 10 * ((p % 8 + 1) % 8) : 0;
+      const int source_id = split == "train" ? base + p % 10 : p % 2 == 0 ? 80 + p / 2 : 90 + p / 2;
+      const int target_id = split == "train" ? next_subject + (p + 3) % 10
+                            : p % 2 == 0 ? 90 + (p / 2 + 3) % 10 : 80 + (p / 2 + 7) % 10;
       const std::string source_path = dir + "/" + shapeName (source_id) + ".off", target_path = dir + "/" + shapeName (target_id) + ".off";
       const Surface source = loadSurface (source_path), target = loadSurface (target_path);
       const std::vector<int> source_vts = readVts (dir + "/corres/" + shapeName (source_id) + ".vts"),

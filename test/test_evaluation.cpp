@@ -102,6 +102,28 @@ TEST (Evaluation, OracleScoresZeroWithoutFlipsAndSavesMaps)
   EXPECT_EQ (again.mean_error, r.mean_error);
 }
 
+TEST (Evaluation, PartialModeScoresWhatTheScanSaw)
+{
+  const std::string dir = sgsoft_test::freshDirectory ("tiny_partial");
+  sgsoft_test::writeTinyBenchmark (dir + "/data", 2);
+  const auto dataset = BenchmarkDataset::open (dir + "/data");
+  EvaluationOptions o;
+  o.progress = false;
+  const auto whole = evaluate (OracleMethod (), dataset, o);
+  o.partial_views = 1;
+  const auto one = evaluate (OracleMethod (), dataset, o);
+  o.partial_views = 4;
+  const auto four = evaluate (OracleMethod (), dataset, o);
+  EXPECT_NE (one.dataset.find ("1-view scans"), std::string::npos) << one.dataset;
+  ASSERT_EQ (one.pairs.size (), whole.pairs.size ());
+  for (std::size_t i = 0; i < one.pairs.size (); ++i)
+  {
+    EXPECT_GT (one.pairs[i].points, 0);
+    EXPECT_LT (one.pairs[i].points, whole.pairs[i].points) << "one view sees part of the shape";
+    EXPECT_GT (four.pairs[i].points, one.pairs[i].points) << "four views see more";
+  }
+}
+
 TEST (Evaluation, MirroredOracleIsCountedAsFlipped)
 {
   // Descriptors of a reflected shape: every pair matches the mirror image.

@@ -5,6 +5,7 @@
 #include <pcl_sgsoft/eval/geodesic_error.h>
 #include <pcl_sgsoft/mesh/surface_io.h>
 #include <pcl_sgsoft/mesh/surface_properties.h>
+#include <pcl_sgsoft/synth/virtual_scanner.h>
 
 #include <Eigen/Geometry>
 
@@ -38,6 +39,26 @@ struct ShapeData
   std::vector<int> gt, sym_gt;
 };
 
+/** The ground-truth lines a pair is scored on: those whose source vertex is there (a scanned
+ * source has -1 on the lines of points its scan did not see). */
+struct PairLines
+{
+  std::vector<int> source, target;
+};
+
+PairLines
+seenLines (const ShapeData& src, const ShapeData& tgt)
+{
+  PairLines lines;
+  for (std::size_t k = 0; k < src.gt.size () && k < tgt.gt.size (); ++k)
+    if (src.gt[k] >= 0)
+    {
+      lines.source.push_back (src.gt[k]);
+      lines.target.push_back (tgt.gt[k]);
+    }
+  return lines;
+}
+
 /** Error against the mirrored ground truth, and whether it beats the direct one, over the lines
  * the mirrored ground truth covers (all of them, except for derived ones: see BenchmarkShape). */
 void
@@ -46,7 +67,7 @@ scoreFlip (const DistanceMatrix& distances, double sqrt_area, const std::vector<
 {
   std::vector<int> source_gt, source_sym, target_gt;
   for (std::size_t k = 0; k < src.sym_gt.size () && k < src.gt.size (); ++k)
-    if (src.sym_gt[k] >= 0)
+    if (src.sym_gt[k] >= 0 && src.gt[k] >= 0)
     {
       source_gt.push_back (src.gt[k]);
       source_sym.push_back (src.sym_gt[k]);
@@ -141,7 +162,42 @@ orderByTarget (const std::vector<ShapePair>& pairs)
   return order;
 }
 
-/** Each shape loaded and described once, on first use. */
+/** What a sensor sees of \a shape from \a views directions, as one cloud, with its ground truth
+ * carried over: line k names the scan point of the shape's vertex gt[k] (its first return), or -1. */
+void
+replaceByScan (ShapeData& d, int views, std::uint64_t seed)
+{
+  Surface merged;
+  std::vector<int> source_vertex;
+  std::vector<Eigen::RowVector3d> points;
+  for (const Eigen::Vector3d& direction : aroundTheBody (views))
+  {
+    VirtualScanOptions o;
+    o.direction = direction;
+    o.seed = seed++;
+    const VirtualScan scan = virtualScan (d.surface, o);
+    for (int i = 0; i < scan.surface.numVertices (); ++i)
+      points.push_back (scan.surface.vertices.row (i));
+    source_vertex.insert (source_vertex.end (), scan.source_vertex.begin (), scan.source_vertex.end ());
+  }
+  merged.origin = d.surface.origin + " (" + std::to_string (views) + "-view scan)";
+  merged.vertices.resize (static_cast<Eigen::Index> (points.size ()), 3);
+  for (std::size_t i = 0; i < points.size (); ++i)
+    merged.vertices.row (static_cast<Eigen::Index> (i)) = points[i];
+  std::vector<int> point_of (static_cast<std::size_t> (d.surface.numVertices ()), -1);
+  for (std::size_t i = source_vertex.size (); i-- > 0;)
+    point_of[static_cast<std::size_t> (source_vertex[i])] = static_cast<int> (i);
+  auto carried = [&] (std::vector<int>& gt) {
+    for (int& v : gt)
+      v = v >= 0 && v < static_cast<int> (point_of.size ()) ? point_of[static_cast<std::size_t> (v)] : -1;
+  };
+  carried (d.gt);
+  carried (d.sym_gt);
+  d.surface = std::move (merged);
+}
+
+/** Each shape loaded and described once, on first use: whole, and (in the partial mode, for
+ * its role as a source) scanned. */
 class ShapeStore
 {
 public:
@@ -149,27 +205,43 @@ public:
     : method_ (method), dataset_ (dataset), options_ (options)
   {}
 
+  /** The shape as a target (always whole). */
   ShapeData&
   operator[] (int index)
   {
-    auto it = shapes_.find (index);
-    if (it != shapes_.end ())
-      return it->second;
-    ShapeData& stored = shapes_.emplace (index, load (dataset_.shapes[static_cast<std::size_t> (index)])).first->second;
-    stored.shape.surface = &stored.surface; // the map's nodes do not move
-    return stored;
+    return stored (shapes_, index, false);
+  }
+
+  /** The shape as a source: scanned in the partial mode, else whole. */
+  ShapeData&
+  source (int index)
+  {
+    return options_.partial_views > 0 ? stored (scans_, index, true) : stored (shapes_, index, false);
   }
 
 private:
+  ShapeData&
+  stored (std::map<int, ShapeData>& shapes, int index, bool scanned)
+  {
+    auto it = shapes.find (index);
+    if (it != shapes.end ())
+      return it->second;
+    ShapeData& d = shapes.emplace (index, load (dataset_.shapes[static_cast<std::size_t> (index)], scanned)).first->second;
+    d.shape.surface = &d.surface; // the map's nodes do not move
+    return d;
+  }
+
   ShapeData
-  load (const BenchmarkShape& info) const
+  load (const BenchmarkShape& info, bool scanned) const
   {
     ShapeData d;
     d.surface = loadSurface (info.mesh_path);
-    if (options_.random_rotation_seed != 0)
-      d.surface = randomlyRotated (d.surface, options_.random_rotation_seed ^ std::hash<std::string> () (info.name));
     d.gt = readVts (info.gt_path);
     d.sym_gt = info.sym_gt_path.empty () ? info.derived_sym_gt : readVts (info.sym_gt_path);
+    if (scanned)
+      replaceByScan (d, options_.partial_views, std::hash<std::string> () (info.name));
+    if (options_.random_rotation_seed != 0)
+      d.surface = randomlyRotated (d.surface, options_.random_rotation_seed ^ std::hash<std::string> () (info.name));
     const auto start = Clock::now ();
     ShapeDescription description = method_.describe (d.surface, basisSizeFor (options_.map));
     d.descriptor_seconds = secondsSince (start);
@@ -186,7 +258,7 @@ private:
   const DescriptorMethod& method_;
   const BenchmarkDataset& dataset_;
   const EvaluationOptions& options_;
-  std::map<int, ShapeData> shapes_;
+  std::map<int, ShapeData> shapes_, scans_;
 };
 
 /** The mirrored descriptors of \a src, computed once however many pairs ask. */
@@ -204,15 +276,14 @@ cachedMirror (ShapeData& src)
 
 /** The error of each candidate of the left-right decision, in MapChoice order. */
 std::vector<double>
-candidateErrors (const DenseMap& map, const DistanceMatrix& distances, double sqrt_area, const ShapeData& src,
-                 const ShapeData& tgt)
+candidateErrors (const DenseMap& map, const DistanceMatrix& distances, double sqrt_area, const PairLines& lines)
 {
   std::vector<double> out;
   auto other = map.others.begin ();
   for (int c = 0; c < 3; ++c)
   {
     const auto& candidate = c == static_cast<int> (map.choice) ? map.source_to_target : *other++;
-    out.push_back (mean (geodesicErrors (distances, sqrt_area, candidate, src.gt, tgt.gt)));
+    out.push_back (mean (geodesicErrors (distances, sqrt_area, candidate, lines.source, lines.target)));
   }
   return out;
 }
@@ -269,7 +340,9 @@ evaluate (const DescriptorMethod& method, const BenchmarkDataset& dataset, const
     fs::create_directories (options.save_maps_dir);
   DatasetResult result;
   result.method = method.name ();
-  result.dataset = dataset.name;
+  result.dataset = options.partial_views > 0
+                       ? dataset.name + " (" + std::to_string (options.partial_views) + "-view scans)"
+                       : dataset.name;
   result.thresholds = defaultCurveThresholds ();
   result.pairs.resize (pairs.size ());
 
@@ -287,7 +360,7 @@ evaluate (const DescriptorMethod& method, const BenchmarkDataset& dataset, const
   {
     const ShapePair& p = pairs[i];
     const auto& tgt_info = dataset.shapes[static_cast<std::size_t> (p.target)];
-    ShapeData& src = shapes[p.source];
+    ShapeData& src = shapes.source (p.source);
     ShapeData& tgt = shapes[p.target];
     if (p.target != current_target)
     {
@@ -305,8 +378,10 @@ evaluate (const DescriptorMethod& method, const BenchmarkDataset& dataset, const
     r.source = dataset.shapes[static_cast<std::size_t> (p.source)].name;
     r.target = tgt_info.name;
     r.seconds = src.descriptor_seconds + tgt.descriptor_seconds + secondsSince (match_start);
-    const auto errors = geodesicErrors (*target_distances, target_sqrt_area, map.source_to_target, src.gt, tgt.gt);
-    const auto raw_errors = geodesicErrors (*target_distances, target_sqrt_area, map.raw, src.gt, tgt.gt);
+    const PairLines lines = seenLines (src, tgt);
+    const auto errors = geodesicErrors (*target_distances, target_sqrt_area, map.source_to_target, lines.source, lines.target);
+    const auto raw_errors = geodesicErrors (*target_distances, target_sqrt_area, map.raw, lines.source, lines.target);
+    r.points = static_cast<int> (lines.source.size ());
     r.mean_error = mean (errors);
     r.raw_mean_error = mean (raw_errors);
     all_errors.insert (all_errors.end (), errors.begin (), errors.end ());
@@ -315,7 +390,7 @@ evaluate (const DescriptorMethod& method, const BenchmarkDataset& dataset, const
     r.tried_alternative = map.tried_alternative;
     r.choice = map.choice;
     if (map.tried_alternative)
-      r.candidate_mean_errors = candidateErrors (map, *target_distances, target_sqrt_area, src, tgt);
+      r.candidate_mean_errors = candidateErrors (map, *target_distances, target_sqrt_area, lines);
     if (!src.sym_gt.empty ())
       scoreFlip (*target_distances, target_sqrt_area, map.source_to_target, src, tgt, r);
     if (!options.save_maps_dir.empty ())

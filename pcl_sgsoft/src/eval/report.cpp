@@ -58,6 +58,7 @@ writeJsonReport (const std::string& path, const std::vector<DatasetResult>& resu
                            {"sym_mean_error", p.sym_mean_error >= 0 ? nlohmann::json (p.sym_mean_error) : nlohmann::json (nullptr)},
                            {"flipped", p.flipped},
                            {"raw_mean_error", p.raw_mean_error},
+                           {"points", p.points},
                            {"orientation", p.orientation},
                            {"tried_alternative", p.tried_alternative},
                            {"choice", p.choice == MapChoice::Direct ? "direct" : p.choice == MapChoice::Mirrored ? "mirrored" : "combined"},

@@ -26,6 +26,11 @@ struct EvaluationOptions
   /** When not 0: every shape is turned by its own random rotation (seeded by this value and the
    * shape's name) before the method sees it, to measure dependence on orientation. */
   std::uint64_t random_rotation_seed = 0;
+  /** When not 0: every source shape is replaced by what a depth sensor sees of it from this many
+   * views around its vertical (+y) axis, merged into one point cloud (virtualScan() with its
+   * default rays and noise, aroundTheBody() directions, seeded by the shape's name); targets stay
+   * whole. The error covers the ground-truth points the scan saw. */
+  int partial_views = 0;
   /** What follows the nearest neighbours. Here the default is the plain map (no refinement, no
    * left-right decision); the left-right decision is made only for methods that describe
    * mirror images (see ShapeDescription::mirrored). */
@@ -47,6 +52,7 @@ struct PairResult
   double sym_mean_error = -1;  ///< against the mirrored ground truth; -1 when there is none
   bool flipped = false;        ///< closer to the mirrored ground truth than to the direct one
   double raw_mean_error = 0.0; ///< of the nearest-neighbour map, before refinement and decision
+  int points = 0;              ///< ground-truth points scored (in the partial mode: those the scan saw)
   double orientation = 0.0;    ///< mapOrientation() score of the map (0 when not computed)
   bool tried_alternative = false; ///< the left-right decision also made the mirrored and combined maps
   MapChoice choice = MapChoice::Direct; ///< ... and returned this one

@@ -1,0 +1,176 @@
+// Two ways to register a pair of overlapping scans with pcl::registration, side by side:
+//   SGSoft: SGSoftFeatureEstimation on both scans -> reciprocal descriptor matches
+//           (CorrespondenceEstimationSGSoft) -> CorrespondenceRejectorSampleConsensus -> ICP
+//   FPFH:   NormalEstimationOMP + FPFHEstimationOMP -> SampleConsensusPrerejective -> ICP
+// (PCL's own pipeline, as in its "robust pose estimation" tutorial). Both end in the same
+// point-to-point ICP. Used by example_scan_registration and by bench/scan_registration.
+#pragma once
+
+#include <pcl_sgsoft/features/sgsoft_feature.h>
+#include <pcl_sgsoft/registration/correspondence_estimation_sgsoft.h>
+
+#include <pcl/features/fpfh_omp.h>
+#include <pcl/features/normal_3d_omp.h>
+#include <pcl/registration/correspondence_rejection_sample_consensus.h>
+#include <pcl/registration/icp.h>
+#include <pcl/registration/sample_consensus_prerejective.h>
+
+#include <chrono>
+#include <stdexcept>
+
+namespace scan_registration {
+
+using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+
+/** Sizes of the pipelines, in the scene's length unit (metres for real scans). */
+struct Scale
+{
+  float inlier_distance = 0.03f; ///< sample consensus: a correspondence within this is an inlier
+  float icp_distance = 0.03f;    ///< ICP: pairs farther apart than this are ignored
+  float normal_radius = 0.03f;   ///< FPFH: normal estimation radius
+  float feature_radius = 0.10f;  ///< FPFH: histogram radius
+};
+
+/** A rigid motion that takes the source scan onto the target scan, and what it cost. */
+struct Result
+{
+  Eigen::Matrix4f motion = Eigen::Matrix4f::Identity ();
+  bool found = false;           ///< the coarse stage returned a motion
+  std::size_t candidates = 0;   ///< correspondences the coarse stage started from
+  pcl::Correspondences matches; ///< those correspondences (SGSoft's descriptor matches; empty for FPFH)
+  std::size_t inliers = 0;      ///< of which it kept
+  double seconds_features = 0;  ///< both scans' descriptors
+  double seconds_coarse = 0;    ///< matching and sample consensus
+  double seconds_icp = 0;
+};
+
+inline double
+secondsSince (std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double> (std::chrono::steady_clock::now () - start).count ();
+}
+
+/** Point-to-point ICP of source onto target from \a start. */
+inline Eigen::Matrix4f
+icpPolish (const Cloud::Ptr& source, const Cloud::Ptr& target, const Eigen::Matrix4f& start, float max_distance)
+{
+  pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> icp;
+  icp.setInputSource (source);
+  icp.setInputTarget (target);
+  icp.setMaxCorrespondenceDistance (max_distance);
+  icp.setMaximumIterations (50);
+  Cloud aligned;
+  icp.align (aligned, start);
+  return icp.getFinalTransformation ();
+}
+
+/** SGSoft descriptors, reciprocal nearest descriptors, RANSAC over them, ICP. */
+inline Result
+registerWithSGSoft (const Cloud::Ptr& source, const Cloud::Ptr& target, const pcl::sgsoft::SGSoftModel::ConstPtr& model,
+                    const Scale& scale)
+{
+  using Features = pcl::PointCloud<pcl::SGSoftSignature64>;
+  Result r;
+  auto start = std::chrono::steady_clock::now ();
+  pcl::SGSoftFeatureEstimation<pcl::PointXYZ> estimator;
+  estimator.setModel (model);
+  auto source_features = pcl::make_shared<Features> (), target_features = pcl::make_shared<Features> ();
+  estimator.setInputCloud (source);
+  estimator.compute (*source_features);
+  estimator.setInputCloud (target);
+  estimator.compute (*target_features);
+  r.seconds_features = secondsSince (start);
+
+  start = std::chrono::steady_clock::now ();
+  // Both scans are partial: only pairs that choose each other are kept.
+  pcl::registration::CorrespondenceEstimationSGSoft<pcl::PointXYZ, pcl::PointXYZ> matcher;
+  matcher.setInputSource (source);
+  matcher.setInputTarget (target);
+  matcher.setSourceFeatures (source_features);
+  matcher.setTargetFeatures (target_features);
+  auto candidates = pcl::make_shared<pcl::Correspondences> ();
+  matcher.determineReciprocalCorrespondences (*candidates);
+  r.candidates = candidates->size ();
+  r.matches = *candidates;
+
+  pcl::registration::CorrespondenceRejectorSampleConsensus<pcl::PointXYZ> ransac;
+  ransac.setInputSource (source);
+  ransac.setInputTarget (target);
+  ransac.setInlierThreshold (scale.inlier_distance);
+  ransac.setMaximumIterations (20000);
+  ransac.setRefineModel (false);
+  ransac.setInputCorrespondences (candidates);
+  pcl::Correspondences inliers;
+  ransac.getCorrespondences (inliers);
+  r.inliers = inliers.size ();
+  // The rejector returns its input unchanged when it found nothing.
+  r.found = candidates->size () >= 3 && inliers.size () >= 3 && inliers.size () < candidates->size ();
+  r.seconds_coarse = secondsSince (start);
+  if (!r.found)
+    return r;
+  start = std::chrono::steady_clock::now ();
+  r.motion = icpPolish (source, target, ransac.getBestTransformation (), scale.icp_distance);
+  r.seconds_icp = secondsSince (start);
+  return r;
+}
+
+/** Normals oriented towards the sensor (a scan knows where it was taken from). */
+inline pcl::PointCloud<pcl::Normal>::Ptr
+sensorNormals (const Cloud::Ptr& cloud, const Eigen::Vector3f& sensor, float radius)
+{
+  pcl::NormalEstimationOMP<pcl::PointXYZ, pcl::Normal> ne;
+  ne.setInputCloud (cloud);
+  ne.setRadiusSearch (radius);
+  ne.setViewPoint (sensor.x (), sensor.y (), sensor.z ());
+  auto normals = pcl::make_shared<pcl::PointCloud<pcl::Normal>> ();
+  ne.compute (*normals);
+  return normals;
+}
+
+/** PCL's pipeline: FPFH, SampleConsensusPrerejective, ICP. */
+inline Result
+registerWithFpfh (const Cloud::Ptr& source, const Eigen::Vector3f& source_sensor, const Cloud::Ptr& target,
+                  const Eigen::Vector3f& target_sensor, const Scale& scale)
+{
+  using Features = pcl::PointCloud<pcl::FPFHSignature33>;
+  Result r;
+  auto start = std::chrono::steady_clock::now ();
+  auto describe = [&] (const Cloud::Ptr& cloud, const Eigen::Vector3f& sensor) {
+    pcl::FPFHEstimationOMP<pcl::PointXYZ, pcl::Normal, pcl::FPFHSignature33> fpfh;
+    fpfh.setInputCloud (cloud);
+    fpfh.setInputNormals (sensorNormals (cloud, sensor, scale.normal_radius));
+    fpfh.setRadiusSearch (scale.feature_radius);
+    auto features = pcl::make_shared<Features> ();
+    fpfh.compute (*features);
+    return features;
+  };
+  const auto source_features = describe (source, source_sensor), target_features = describe (target, target_sensor);
+  r.seconds_features = secondsSince (start);
+
+  start = std::chrono::steady_clock::now ();
+  pcl::SampleConsensusPrerejective<pcl::PointXYZ, pcl::PointXYZ, pcl::FPFHSignature33> align;
+  align.setInputSource (source);
+  align.setSourceFeatures (source_features);
+  align.setInputTarget (target);
+  align.setTargetFeatures (target_features);
+  align.setMaximumIterations (20000);
+  align.setNumberOfSamples (3);
+  align.setCorrespondenceRandomness (5);
+  align.setSimilarityThreshold (0.9f);
+  align.setMaxCorrespondenceDistance (scale.inlier_distance);
+  align.setInlierFraction (0.25f);
+  Cloud aligned;
+  align.align (aligned);
+  r.found = align.hasConverged ();
+  r.candidates = source->size ();
+  r.inliers = align.getInliers ().size ();
+  r.seconds_coarse = secondsSince (start);
+  if (!r.found)
+    return r;
+  start = std::chrono::steady_clock::now ();
+  r.motion = icpPolish (source, target, align.getFinalTransformation (), scale.icp_distance);
+  r.seconds_icp = secondsSince (start);
+  return r;
+}
+
+} // namespace scan_registration
