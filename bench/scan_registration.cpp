@@ -141,6 +141,10 @@ main (int argc, char** argv)
   app.add_option ("--pairs", pairs, "Scan pairs")->check (CLI::PositiveNumber)->capture_default_str ();
   app.add_option ("--seed", seed, "Views, noise and motions")->capture_default_str ();
   app.add_option ("--leaf", leaf, "Voxel grid both scans are thinned by (x sqrt(area))")->capture_default_str ();
+  bool prerejective = false;
+  app.add_flag ("--sgsoft-prerejective", prerejective,
+                "Also SGSoft descriptors in FPFH's pipeline (SampleConsensusPrerejective in place of reciprocal matches "
+                "and RANSAC)");
   app.add_option ("--inlier", inlier, "Sample-consensus inlier distance (x sqrt(area))")->capture_default_str ();
   app.add_option ("--icp", icp, "ICP correspondence distance (x sqrt(area))")->capture_default_str ();
   app.add_option ("--normal-radius", normal_radius, "FPFH normal radius (x sqrt(area))")->capture_default_str ();
@@ -212,6 +216,9 @@ main (int argc, char** argv)
       };
       for (const auto& [method, model] : models)
         score (method, scan_registration::registerWithSGSoft (source, target, model, scale));
+      if (prerejective)
+        for (const auto& [method, model] : models)
+          score (method + " + prerejective", scan_registration::registerWithSGSoftPrerejective (source, target, model, scale));
       score ("PCL FPFH", scan_registration::registerWithFpfh (source, sensor_b, target, sensor_a, scale));
       std::cout << std::endl;
     }

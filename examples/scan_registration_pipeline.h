@@ -2,8 +2,8 @@
 //   SGSoft: SGSoftFeatureEstimation on both scans -> reciprocal descriptor matches
 //           (CorrespondenceEstimationSGSoft) -> CorrespondenceRejectorSampleConsensus -> ICP
 //   FPFH:   NormalEstimationOMP + FPFHEstimationOMP -> SampleConsensusPrerejective -> ICP
-// (PCL's own pipeline, as in its "robust pose estimation" tutorial). Both end in the same
-// point-to-point ICP. Used by example_scan_registration and by bench/scan_registration.
+// (PCL's own pipeline, as in its "robust pose estimation" tutorial), and SGSoft descriptors in
+// that same pipeline in place of FPFH. All end in the same point-to-point ICP. Used by example_scan_registration and by bench/scan_registration.
 #pragma once
 
 #include <pcl_sgsoft/features/sgsoft_feature.h>
@@ -127,6 +127,59 @@ sensorNormals (const Cloud::Ptr& cloud, const Eigen::Vector3f& sensor, float rad
   return normals;
 }
 
+/** SampleConsensusPrerejective (PCL's tutorial settings: 3 samples, each among the 5 most
+ * similar features, polygon prerejection at 0.9, 25% inliers), then ICP. */
+template <typename Feature>
+void
+prerejectiveThenIcp (const Cloud::Ptr& source, const typename pcl::PointCloud<Feature>::Ptr& source_features,
+                     const Cloud::Ptr& target, const typename pcl::PointCloud<Feature>::Ptr& target_features,
+                     const Scale& scale, Result& r)
+{
+  auto start = std::chrono::steady_clock::now ();
+  pcl::SampleConsensusPrerejective<pcl::PointXYZ, pcl::PointXYZ, Feature> align;
+  align.setInputSource (source);
+  align.setSourceFeatures (source_features);
+  align.setInputTarget (target);
+  align.setTargetFeatures (target_features);
+  align.setMaximumIterations (20000);
+  align.setNumberOfSamples (3);
+  align.setCorrespondenceRandomness (5);
+  align.setSimilarityThreshold (0.9f);
+  align.setMaxCorrespondenceDistance (scale.inlier_distance);
+  align.setInlierFraction (0.25f);
+  Cloud aligned;
+  align.align (aligned);
+  r.found = align.hasConverged ();
+  r.candidates = source->size ();
+  r.inliers = align.getInliers ().size ();
+  r.seconds_coarse = secondsSince (start);
+  if (!r.found)
+    return;
+  start = std::chrono::steady_clock::now ();
+  r.motion = icpPolish (source, target, align.getFinalTransformation (), scale.icp_distance);
+  r.seconds_icp = secondsSince (start);
+}
+
+/** SGSoft descriptors in PCL's own pipeline in place of FPFH: SampleConsensusPrerejective, ICP. */
+inline Result
+registerWithSGSoftPrerejective (const Cloud::Ptr& source, const Cloud::Ptr& target,
+                                const pcl::sgsoft::SGSoftModel::ConstPtr& model, const Scale& scale)
+{
+  using Features = pcl::PointCloud<pcl::SGSoftSignature64>;
+  Result r;
+  const auto start = std::chrono::steady_clock::now ();
+  pcl::SGSoftFeatureEstimation<pcl::PointXYZ> estimator;
+  estimator.setModel (model);
+  auto source_features = pcl::make_shared<Features> (), target_features = pcl::make_shared<Features> ();
+  estimator.setInputCloud (source);
+  estimator.compute (*source_features);
+  estimator.setInputCloud (target);
+  estimator.compute (*target_features);
+  r.seconds_features = secondsSince (start);
+  prerejectiveThenIcp<pcl::SGSoftSignature64> (source, source_features, target, target_features, scale, r);
+  return r;
+}
+
 /** PCL's pipeline: FPFH, SampleConsensusPrerejective, ICP. */
 inline Result
 registerWithFpfh (const Cloud::Ptr& source, const Eigen::Vector3f& source_sensor, const Cloud::Ptr& target,
@@ -146,30 +199,7 @@ registerWithFpfh (const Cloud::Ptr& source, const Eigen::Vector3f& source_sensor
   };
   const auto source_features = describe (source, source_sensor), target_features = describe (target, target_sensor);
   r.seconds_features = secondsSince (start);
-
-  start = std::chrono::steady_clock::now ();
-  pcl::SampleConsensusPrerejective<pcl::PointXYZ, pcl::PointXYZ, pcl::FPFHSignature33> align;
-  align.setInputSource (source);
-  align.setSourceFeatures (source_features);
-  align.setInputTarget (target);
-  align.setTargetFeatures (target_features);
-  align.setMaximumIterations (20000);
-  align.setNumberOfSamples (3);
-  align.setCorrespondenceRandomness (5);
-  align.setSimilarityThreshold (0.9f);
-  align.setMaxCorrespondenceDistance (scale.inlier_distance);
-  align.setInlierFraction (0.25f);
-  Cloud aligned;
-  align.align (aligned);
-  r.found = align.hasConverged ();
-  r.candidates = source->size ();
-  r.inliers = align.getInliers ().size ();
-  r.seconds_coarse = secondsSince (start);
-  if (!r.found)
-    return r;
-  start = std::chrono::steady_clock::now ();
-  r.motion = icpPolish (source, target, align.getFinalTransformation (), scale.icp_distance);
-  r.seconds_icp = secondsSince (start);
+  prerejectiveThenIcp<pcl::FPFHSignature33> (source, source_features, target, target_features, scale, r);
   return r;
 }
 

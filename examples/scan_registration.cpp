@@ -1,0 +1,128 @@
+// Example (d): two overlapping depth scans of one person registered rigidly, the way PCL users
+// register scans every day, with SGSoft correspondences in place of FPFH.
+//
+//   example_scan_registration SOURCE.pcd TARGET.pcd [MODEL]   (any cloud or mesh format)
+//     prints the 4x4 motion that takes SOURCE onto TARGET;
+//   example_scan_registration                                  (no arguments)
+//     scans the shipped example body from two views 50 degrees apart with the virtual scanner,
+//     moves the first scan by a known motion, registers it back and prints the error; exits 1
+//     when the rotation is off by more than 5 degrees.
+//
+// The pipeline (examples/scan_registration_pipeline.h): both scans thinned by a voxel grid, SGSoft
+// descriptors, reciprocal nearest descriptors, CorrespondenceRejectorSampleConsensus, ICP. On
+// single-view scans the descriptors agree less than on whole shapes: bench/scan_registration gives
+// the success rate against PCL's FPFH + SampleConsensusPrerejective pipeline (docs/BENCHMARKS.md).
+#include "scan_registration_pipeline.h"
+
+#include <pcl_sgsoft/mesh/pcl_conversions.h>
+#include <pcl_sgsoft/mesh/surface_io.h>
+#include <pcl_sgsoft/mesh/surface_properties.h>
+#include <pcl_sgsoft/model/sgsoft_model.h>
+#include <pcl_sgsoft/synth/virtual_scanner.h>
+
+#include <pcl/common/transforms.h>
+#include <pcl/filters/voxel_grid.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <iostream>
+
+using scan_registration::Cloud;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+Cloud::Ptr
+thinned (const Cloud::Ptr& cloud, float leaf)
+{
+  pcl::VoxelGrid<pcl::PointXYZ> grid;
+  grid.setInputCloud (cloud);
+  grid.setLeafSize (leaf, leaf, leaf);
+  auto out = pcl::make_shared<Cloud> ();
+  grid.filter (*out);
+  return out;
+}
+
+/** A cloud's size: the square root of the area of the surface it samples is not known for a
+ * scan, so the pipeline is sized from the bounding-box diagonal (a body's diagonal is about 1.5
+ * times the square root of its area). */
+scan_registration::Scale
+scaleFor (const Cloud& cloud, float& leaf)
+{
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant (1e30f), hi = -lo;
+  for (const auto& p : cloud)
+  {
+    lo = lo.cwiseMin (p.getVector3fMap ());
+    hi = hi.cwiseMax (p.getVector3fMap ());
+  }
+  const float unit = (hi - lo).norm () / 1.5f;
+  leaf = 0.015f * unit;
+  scan_registration::Scale s;
+  s.inlier_distance = s.icp_distance = 0.02f * unit;
+  return s;
+}
+
+Eigen::Vector3d
+horizontal (double degrees)
+{
+  const double a = degrees * kPi / 180.0;
+  return {std::sin (a), 0.0, -std::cos (a)};
+}
+
+} // namespace
+
+int
+main (int argc, char** argv)
+{
+  try
+  {
+    const std::string model_path = argc > 3 ? argv[3] : SGSOFT_EXAMPLE_MODELS "/human.sgsoft";
+    const auto model = pcl::sgsoft::SGSoftModel::load (model_path);
+    if (argc >= 3)
+    {
+      auto source = pcl::sgsoft::toPointCloud (pcl::sgsoft::loadSurface (argv[1]));
+      auto target = pcl::sgsoft::toPointCloud (pcl::sgsoft::loadSurface (argv[2]));
+      float leaf = 0;
+      const auto scale = scaleFor (*target, leaf);
+      const auto r = scan_registration::registerWithSGSoft (thinned (source, leaf), thinned (target, leaf), model, scale);
+      if (!r.found)
+        throw std::runtime_error ("no rigid motion found (" + std::to_string (r.inliers) + " of " +
+                                  std::to_string (r.candidates) + " descriptor matches agree)");
+      std::cout << r.inliers << " of " << r.candidates << " descriptor matches agree; motion SOURCE -> TARGET:\n"
+                << r.motion << "\n";
+      return 0;
+    }
+
+    // The demonstration: two views of the example body, the first moved by a known motion.
+    const pcl::sgsoft::Surface body = pcl::sgsoft::loadSurface (SGSOFT_EXAMPLE_DATA "/human_b.off");
+    pcl::sgsoft::VirtualScanOptions view;
+    view.direction = horizontal (0.0);
+    const auto front = pcl::sgsoft::toPointCloud (pcl::sgsoft::virtualScan (body, view).surface);
+    view.direction = horizontal (50.0);
+    view.seed = 2;
+    const auto side = pcl::sgsoft::toPointCloud (pcl::sgsoft::virtualScan (body, view).surface);
+    Eigen::Affine3f motion = Eigen::Affine3f::Identity ();
+    motion.linear () = Eigen::AngleAxisf (1.1f, Eigen::Vector3f (0.3f, 1.0f, 0.2f).normalized ()).toRotationMatrix ();
+    motion.translation () = Eigen::Vector3f (4.0f, -2.0f, 3.0f);
+    auto moved = pcl::make_shared<Cloud> ();
+    pcl::transformPointCloud (*front, *moved, motion);
+
+    float leaf = 0;
+    const auto scale = scaleFor (*side, leaf);
+    const auto r = scan_registration::registerWithSGSoft (thinned (moved, leaf), thinned (side, leaf), model, scale);
+    const Eigen::Matrix3f residual = r.motion.topLeftCorner<3, 3> () * motion.linear ();
+    const double degrees = Eigen::AngleAxisf (residual).angle () * 180.0 / kPi;
+    std::cout << "scans of " << front->size () << " and " << side->size () << " points, views 50 degrees apart; "
+              << r.inliers << " of " << r.candidates << " descriptor matches agree; rotation error "
+              << (r.found ? degrees : 180.0) << " degrees (" << r.seconds_features + r.seconds_coarse + r.seconds_icp
+              << " s)\n";
+    return r.found && degrees <= 5.0 ? 0 : 1;
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "example_scan_registration: " << e.what () << "\n";
+    return 1;
+  }
+}
