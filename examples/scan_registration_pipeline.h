@@ -17,6 +17,7 @@
 
 #include <chrono>
 #include <stdexcept>
+#include <utility>
 
 namespace scan_registration {
 
@@ -64,24 +65,34 @@ icpPolish (const Cloud::Ptr& source, const Cloud::Ptr& target, const Eigen::Matr
   return icp.getFinalTransformation ();
 }
 
-/** SGSoft descriptors, reciprocal nearest descriptors, RANSAC over them, ICP. */
-inline Result
-registerWithSGSoft (const Cloud::Ptr& source, const Cloud::Ptr& target, const pcl::sgsoft::SGSoftModel::ConstPtr& model,
-                    const Scale& scale)
+using SGSoftFeatures = pcl::PointCloud<pcl::SGSoftSignature64>;
+
+/** Both scans' SGSoft descriptors (their time goes to \a r). */
+inline std::pair<SGSoftFeatures::Ptr, SGSoftFeatures::Ptr>
+sgsoftFeatures (const Cloud::Ptr& source, const Cloud::Ptr& target, const pcl::sgsoft::SGSoftModel::ConstPtr& model,
+                Result& r)
 {
-  using Features = pcl::PointCloud<pcl::SGSoftSignature64>;
-  Result r;
-  auto start = std::chrono::steady_clock::now ();
+  const auto start = std::chrono::steady_clock::now ();
   pcl::SGSoftFeatureEstimation<pcl::PointXYZ> estimator;
   estimator.setModel (model);
-  auto source_features = pcl::make_shared<Features> (), target_features = pcl::make_shared<Features> ();
+  auto source_features = pcl::make_shared<SGSoftFeatures> (), target_features = pcl::make_shared<SGSoftFeatures> ();
   estimator.setInputCloud (source);
   estimator.compute (*source_features);
   estimator.setInputCloud (target);
   estimator.compute (*target_features);
   r.seconds_features = secondsSince (start);
+  return {source_features, target_features};
+}
 
-  start = std::chrono::steady_clock::now ();
+/** SGSoft descriptors, reciprocal nearest descriptors, RANSAC over them, ICP. */
+inline Result
+registerWithSGSoft (const Cloud::Ptr& source, const Cloud::Ptr& target, const pcl::sgsoft::SGSoftModel::ConstPtr& model,
+                    const Scale& scale)
+{
+  Result r;
+  const auto [source_features, target_features] = sgsoftFeatures (source, target, model, r);
+
+  auto start = std::chrono::steady_clock::now ();
   // Both scans are partial: only pairs that choose each other are kept.
   pcl::registration::CorrespondenceEstimationSGSoft<pcl::PointXYZ, pcl::PointXYZ> matcher;
   matcher.setInputSource (source);
@@ -165,17 +176,8 @@ inline Result
 registerWithSGSoftPrerejective (const Cloud::Ptr& source, const Cloud::Ptr& target,
                                 const pcl::sgsoft::SGSoftModel::ConstPtr& model, const Scale& scale)
 {
-  using Features = pcl::PointCloud<pcl::SGSoftSignature64>;
   Result r;
-  const auto start = std::chrono::steady_clock::now ();
-  pcl::SGSoftFeatureEstimation<pcl::PointXYZ> estimator;
-  estimator.setModel (model);
-  auto source_features = pcl::make_shared<Features> (), target_features = pcl::make_shared<Features> ();
-  estimator.setInputCloud (source);
-  estimator.compute (*source_features);
-  estimator.setInputCloud (target);
-  estimator.compute (*target_features);
-  r.seconds_features = secondsSince (start);
+  const auto [source_features, target_features] = sgsoftFeatures (source, target, model, r);
   prerejectiveThenIcp<pcl::SGSoftSignature64> (source, source_features, target, target_features, scale, r);
   return r;
 }

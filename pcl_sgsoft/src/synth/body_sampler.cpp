@@ -122,21 +122,7 @@ wideShape (std::mt19937_64& rng)
   s.weight = uniform (rng, 0.0, 1.0);
   s.height = uniform (rng, 0.0, 1.0);
   s.proportions = uniform (rng, 0.0, 1.0);
-  std::exponential_distribution<double> e (1.0);
-  s.african = e (rng);
-  s.asian = e (rng);
-  s.caucasian = e (rng);
-  static const char* female_shapes[] = {"apple", "diamond", "full-hourglass", "neat-hourglass", "invert-triangle",
-                                        "lean-column", "rectangle", "triangle"};
-  static const char* male_shapes[] = {"apple", "invert-triangle", "lean-column", "rectangle", "trapezoid", "triangle"};
-  const bool male = s.gender > 0.5;
-  const int choices = male ? 6 : 8;
-  for (int k = static_cast<int> (uniform (rng, 0.0, 3.0)); k > 0; --k)
-  {
-    const int pick = std::min (choices - 1, static_cast<int> (uniform (rng, 0.0, choices)));
-    s.extra_targets["bodyshapes/bodyshapes-elvs-" + std::string (male ? "man-" : "fem-") +
-                    (male ? male_shapes[pick] : female_shapes[pick])] = uniform (rng, 0.0, 1.0);
-  }
+  drawEthnicityAndBodyShapes (s, rng, 1.0);
   // Up to four body measurements (girths, limb lengths, distances), each up or down.
   static const char* measures[] = {"bust-circ",       "calf-circ",        "frontchest-dist",  "hips-circ",
                                    "knee-circ",       "lowerarm-length",  "lowerleg-height",  "napetowaist-dist",

@@ -267,17 +267,10 @@ HumanGenerator::generate (const HumanShape& shape, const HumanPose& pose) const
   return out;
 }
 
-HumanShape
-HumanGenerator::randomShape (std::mt19937_64& rng)
+void
+drawEthnicityAndBodyShapes (HumanShape& s, std::mt19937_64& rng, double max_weight)
 {
   std::uniform_real_distribution<double> u (0.0, 1.0);
-  HumanShape s;
-  s.gender = u (rng);
-  s.age = 0.5 + 0.4 * u (rng);
-  s.muscle = 0.1 + 0.8 * u (rng);
-  s.weight = 0.1 + 0.8 * u (rng);
-  s.height = u (rng);
-  s.proportions = 0.3 + 0.7 * u (rng);
   std::exponential_distribution<double> e (1.0);
   s.african = e (rng);
   s.asian = e (rng);
@@ -292,8 +285,22 @@ HumanGenerator::randomShape (std::mt19937_64& rng)
   {
     const int pick = std::min (choices - 1, static_cast<int> (u (rng) * choices));
     const std::string name = male ? male_shapes[pick] : female_shapes[pick];
-    s.extra_targets["bodyshapes/bodyshapes-elvs-" + std::string (male ? "man-" : "fem-") + name] = 0.7 * u (rng);
+    s.extra_targets["bodyshapes/bodyshapes-elvs-" + std::string (male ? "man-" : "fem-") + name] = max_weight * u (rng);
   }
+}
+
+HumanShape
+HumanGenerator::randomShape (std::mt19937_64& rng)
+{
+  std::uniform_real_distribution<double> u (0.0, 1.0);
+  HumanShape s;
+  s.gender = u (rng);
+  s.age = 0.5 + 0.4 * u (rng);
+  s.muscle = 0.1 + 0.8 * u (rng);
+  s.weight = 0.1 + 0.8 * u (rng);
+  s.height = u (rng);
+  s.proportions = 0.3 + 0.7 * u (rng);
+  drawEthnicityAndBodyShapes (s, rng, 0.7);
   return s;
 }
 

@@ -92,6 +92,12 @@ private:
   std::shared_ptr<const MakeHumanAssets> assets_;
 };
 
+/** \brief Draws \a shape's ethnic mix and up to two of MakeHuman's body-shape targets for its
+ * gender, each weighted up to \a max_weight (randomShape() uses 0.7), always in the same order of
+ * draws, so one seed gives one shape. */
+void
+drawEthnicityAndBodyShapes (HumanShape& shape, std::mt19937_64& rng, double max_weight);
+
 /** \brief The list of macro targets (path, weight) that MakeHuman blends for \a shape. */
 std::vector<std::pair<std::string, double>>
 macroTargets (const HumanShape& shape);
