@@ -33,28 +33,6 @@ shapeName (int id)
   return name;
 }
 
-/** The scan of \a shape from \a views directions around the body, one cloud. */
-VirtualScan
-scanFrom (const Surface& shape, int views, std::uint64_t seed)
-{
-  VirtualScan all;
-  std::vector<Eigen::RowVector3d> points;
-  for (const Eigen::Vector3d& direction : aroundTheBody (views))
-  {
-    VirtualScanOptions o;
-    o.direction = direction;
-    o.seed = seed++;
-    const VirtualScan one = virtualScan (shape, o);
-    for (int i = 0; i < one.surface.numVertices (); ++i)
-      points.push_back (one.surface.vertices.row (i));
-    all.source_vertex.insert (all.source_vertex.end (), one.source_vertex.begin (), one.source_vertex.end ());
-  }
-  all.surface.vertices.resize (static_cast<Eigen::Index> (points.size ()), 3);
-  for (std::size_t i = 0; i < points.size (); ++i)
-    all.surface.vertices.row (static_cast<Eigen::Index> (i)) = points[i];
-  return all;
-}
-
 /** Ground truth of a scan: for each common point the scan saw, a return of its vertex and the
  * target's vertex of that point. */
 void
@@ -118,7 +96,9 @@ main (int argc, char** argv)
       const double sqrt_area = std::sqrt (totalArea (target));
       for (int views : view_counts)
       {
-        const VirtualScan scan = scanFrom (source, views, 1000 * static_cast<std::uint64_t> (p) + 1);
+        VirtualScanOptions scan_options;
+        scan_options.seed = 1000 * static_cast<std::uint64_t> (p) + 1;
+        const VirtualScan scan = virtualScanAroundTheBody (source, views, scan_options);
         const std::string scan_path = work + "/" + shapeName (source_id) + "_views" + std::to_string (views) + ".ply";
         savePly (scan_path, scan.surface);
         std::vector<int> scan_gt, target_gt;

@@ -18,7 +18,6 @@
 #include <pcl_sgsoft/synth/virtual_scanner.h>
 
 #include <pcl/common/transforms.h>
-#include <pcl/filters/voxel_grid.h>
 
 #include <CLI/CLI.hpp>
 
@@ -87,18 +86,6 @@ overlappingScans (const Surface& shape, std::mt19937_64& rng)
   throw std::runtime_error (shape.origin + ": no pair of views overlapping by 30-90% in 100 tries");
 }
 
-/** The scan as PCL users feed registration: thinned by a voxel grid of \a leaf. */
-Cloud::Ptr
-thinnedCloud (const Surface& scan, float leaf)
-{
-  pcl::VoxelGrid<pcl::PointXYZ> grid;
-  grid.setInputCloud (toPointCloud (scan));
-  grid.setLeafSize (leaf, leaf, leaf);
-  auto out = pcl::make_shared<Cloud> ();
-  grid.filter (*out);
-  return out;
-}
-
 double
 rotationErrorDegrees (const Eigen::Matrix4f& estimate, const Eigen::Matrix4f& truth)
 {
@@ -106,6 +93,7 @@ rotationErrorDegrees (const Eigen::Matrix4f& estimate, const Eigen::Matrix4f& tr
   return Eigen::AngleAxisf (residual).angle () * 180.0 / kPi;
 }
 
+/** The upper of the two middle values for an even count (what the recorded tables used). */
 double
 median (std::vector<double> v)
 {
@@ -174,8 +162,9 @@ main (int argc, char** argv)
       motion.linear () = Eigen::Quaternionf (gauss (rng), gauss (rng), gauss (rng), gauss (rng)).normalized ().toRotationMatrix ();
       motion.translation () = (Eigen::Vector3d (gauss (rng), gauss (rng), gauss (rng)) * diagonal / 3.0).cast<float> ();
       const float leaf_size = static_cast<float> (leaf * unit);
-      const Cloud::Ptr target = thinnedCloud (scans.a.surface, leaf_size), source = pcl::make_shared<Cloud> ();
-      pcl::transformPointCloud (*thinnedCloud (scans.b.surface, leaf_size), *source, motion);
+      const Cloud::Ptr target = scan_registration::thinned (toPointCloud (scans.a.surface), leaf_size),
+                       source = pcl::make_shared<Cloud> ();
+      pcl::transformPointCloud (*scan_registration::thinned (toPointCloud (scans.b.surface), leaf_size), *source, motion);
       const Eigen::Matrix4f truth = motion.inverse ().matrix ();
 
       // The sensors, far along each view (the scanner is orthographic), for FPFH's normals.

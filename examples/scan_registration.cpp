@@ -21,7 +21,6 @@
 #include <pcl_sgsoft/synth/virtual_scanner.h>
 
 #include <pcl/common/transforms.h>
-#include <pcl/filters/voxel_grid.h>
 
 #include <Eigen/Geometry>
 
@@ -29,25 +28,15 @@
 #include <iostream>
 
 using scan_registration::Cloud;
+using scan_registration::thinned;
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-Cloud::Ptr
-thinned (const Cloud::Ptr& cloud, float leaf)
-{
-  pcl::VoxelGrid<pcl::PointXYZ> grid;
-  grid.setInputCloud (cloud);
-  grid.setLeafSize (leaf, leaf, leaf);
-  auto out = pcl::make_shared<Cloud> ();
-  grid.filter (*out);
-  return out;
-}
-
 /** A cloud's size: the square root of the area of the surface it samples is not known for a
- * scan, so the pipeline is sized from the bounding-box diagonal (a body's diagonal is about 1.5
- * times the square root of its area). */
+ * scan, so the pipeline is sized from the bounding-box diagonal (1.44 times the square root of
+ * the area for the example body, 1.39 for a FAUST body; 1.5 is used). */
 scan_registration::Scale
 scaleFor (const Cloud& cloud, float& leaf)
 {

@@ -11,6 +11,7 @@
 
 #include <pcl/features/fpfh_omp.h>
 #include <pcl/features/normal_3d_omp.h>
+#include <pcl/filters/voxel_grid.h>
 #include <pcl/registration/correspondence_rejection_sample_consensus.h>
 #include <pcl/registration/icp.h>
 #include <pcl/registration/sample_consensus_prerejective.h>
@@ -49,6 +50,18 @@ inline double
 secondsSince (std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double> (std::chrono::steady_clock::now () - start).count ();
+}
+
+/** A scan as registration is fed it: thinned by a voxel grid of \a leaf. */
+inline Cloud::Ptr
+thinned (const Cloud::Ptr& cloud, float leaf)
+{
+  pcl::VoxelGrid<pcl::PointXYZ> grid;
+  grid.setInputCloud (cloud);
+  grid.setLeafSize (leaf, leaf, leaf);
+  auto out = pcl::make_shared<Cloud> ();
+  grid.filter (*out);
+  return out;
 }
 
 /** Point-to-point ICP of source onto target from \a start. */

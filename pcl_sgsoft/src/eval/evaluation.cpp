@@ -167,23 +167,10 @@ orderByTarget (const std::vector<ShapePair>& pairs)
 void
 replaceByScan (ShapeData& d, int views, std::uint64_t seed)
 {
-  Surface merged;
-  std::vector<int> source_vertex;
-  std::vector<Eigen::RowVector3d> points;
-  for (const Eigen::Vector3d& direction : aroundTheBody (views))
-  {
-    VirtualScanOptions o;
-    o.direction = direction;
-    o.seed = seed++;
-    const VirtualScan scan = virtualScan (d.surface, o);
-    for (int i = 0; i < scan.surface.numVertices (); ++i)
-      points.push_back (scan.surface.vertices.row (i));
-    source_vertex.insert (source_vertex.end (), scan.source_vertex.begin (), scan.source_vertex.end ());
-  }
-  merged.origin = d.surface.origin + " (" + std::to_string (views) + "-view scan)";
-  merged.vertices.resize (static_cast<Eigen::Index> (points.size ()), 3);
-  for (std::size_t i = 0; i < points.size (); ++i)
-    merged.vertices.row (static_cast<Eigen::Index> (i)) = points[i];
+  VirtualScanOptions o;
+  o.seed = seed;
+  VirtualScan scan = virtualScanAroundTheBody (d.surface, views, o);
+  const std::vector<int>& source_vertex = scan.source_vertex;
   std::vector<int> point_of (static_cast<std::size_t> (d.surface.numVertices ()), -1);
   for (std::size_t i = source_vertex.size (); i-- > 0;)
     point_of[static_cast<std::size_t> (source_vertex[i])] = static_cast<int> (i);
@@ -193,7 +180,7 @@ replaceByScan (ShapeData& d, int views, std::uint64_t seed)
   };
   carried (d.gt);
   carried (d.sym_gt);
-  d.surface = std::move (merged);
+  d.surface = std::move (scan.surface);
 }
 
 /** Each shape loaded and described once, on first use: whole, and (in the partial mode, for

@@ -158,5 +158,27 @@ aroundTheBody (int count)
   return views;
 }
 
+VirtualScan
+virtualScanAroundTheBody (const Surface& mesh, int views, const VirtualScanOptions& options)
+{
+  VirtualScan merged;
+  std::vector<Eigen::RowVector3d> points;
+  VirtualScanOptions o = options;
+  for (const Eigen::Vector3d& direction : aroundTheBody (views))
+  {
+    o.direction = direction;
+    const VirtualScan one = virtualScan (mesh, o);
+    ++o.seed;
+    for (int i = 0; i < one.surface.numVertices (); ++i)
+      points.push_back (one.surface.vertices.row (i));
+    merged.source_vertex.insert (merged.source_vertex.end (), one.source_vertex.begin (), one.source_vertex.end ());
+  }
+  merged.surface.origin = mesh.origin + " (" + std::to_string (views) + "-view scan)";
+  merged.surface.vertices.resize (static_cast<Eigen::Index> (points.size ()), 3);
+  for (std::size_t i = 0; i < points.size (); ++i)
+    merged.surface.vertices.row (static_cast<Eigen::Index> (i)) = points[i];
+  return merged;
+}
+
 } // namespace sgsoft
 } // namespace pcl

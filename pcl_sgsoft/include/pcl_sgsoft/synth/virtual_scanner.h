@@ -49,5 +49,11 @@ virtualScan (const Surface& mesh, const VirtualScanOptions& options = VirtualSca
 std::vector<Eigen::Vector3d>
 aroundTheBody (int count);
 
+/** \brief Scans \a mesh from each of aroundTheBody (\a views) directions (the other settings of
+ * \a options, seeds \a options.seed, +1, ...) and merges the returns into one cloud, each
+ * remembering its source vertex. */
+VirtualScan
+virtualScanAroundTheBody (const Surface& mesh, int views, const VirtualScanOptions& options = VirtualScanOptions ());
+
 } // namespace sgsoft
 } // namespace pcl
