@@ -9,6 +9,8 @@
 #include <pcl_sgsoft/mesh/surface_error.h>
 #include <pcl_sgsoft/mesh/surface_properties.h>
 #include <pcl_sgsoft/model/shape_inputs.h>
+#include <pcl_sgsoft/synth/human_generator.h>
+#include <pcl_sgsoft/synth/virtual_scanner.h>
 
 #include <gtest/gtest.h>
 
@@ -84,6 +86,29 @@ TEST (PointCloudNormals, OrientedOutwardEvenWhereTheCentroidRuleFails)
   }
   EXPECT_GT (inner, 1000);
   EXPECT_GE (agree, 0.99 * cloud.numVertices ());
+}
+
+TEST (PointCloudNormals, AOneSidedScanOfABodyFacesTheSensor)
+{
+  // A single view sees an open sheet: its outward normals face the sensor, whatever the heading.
+  const auto assets = std::make_shared<const MakeHumanAssets> (SGSOFT_TEST_MAKEHUMAN_DIR);
+  const HumanGenerator generator (assets);
+  std::mt19937_64 rng (5);
+  const Surface body = generator.generate (HumanGenerator::randomShape (rng), HumanGenerator::randomPose (rng));
+  const auto truth = vertexNormals (body);
+  for (const double heading : {0.0, 0.9, M_PI / 2, 2.4, M_PI, 4.2})
+  {
+    VirtualScanOptions o;
+    o.direction = Eigen::Vector3d (std::sin (heading), -0.2, -std::cos (heading));
+    const VirtualScan scan = virtualScan (body, o);
+    const auto n = pointCloudNormals (scan.surface);
+    int agree = 0;
+    for (int i = 0; i < scan.surface.numVertices (); ++i)
+      agree += n.row (i).dot (truth.row (scan.source_vertex[static_cast<std::size_t> (i)])) > 0;
+    // Front and back views agree at 99%; a side view, where an arm lies against the torso, at
+    // 79% (orienting each piece by its point farthest from the centroid agreed at 0.4-9%).
+    EXPECT_GE (agree, 0.75 * scan.surface.numVertices ()) << "heading " << heading;
+  }
 }
 
 TEST (GraphGeodesics, BridgedPiecesAreReachable)

@@ -20,10 +20,14 @@ namespace {
 using RowMatrix3 = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
 
 /** PCA normals for a cloud, oriented consistently by propagation (Hoppe et al. 1992): a
- * minimum spanning tree over the k-NN graph weighted by 1 - |n_i . n_j| carries the
- * orientation from the point farthest from the centroid, whose normal is made to point
- * outward. Flipping each normal away from the centroid instead fails wherever the outward
- * direction faces the body's axis (inner thighs, the insides of bent arms). */
+ * minimum spanning tree over the k-NN graph weighted by 1 - |n_i . n_j| carries one
+ * orientation over each piece, and each piece then takes the sign for which its normals point
+ * away from the centroid on the whole (the sum of n . (p - centroid) is positive: outward for a
+ * closed surface, and towards the sensor for a one-sided scan of a body). Flipping each normal
+ * away from the centroid instead fails wherever the outward direction faces the body's axis
+ * (inner thighs, the insides of bent arms); orienting a piece by its point farthest from the
+ * centroid alone fails on one-sided scans, where that point's normal (a foot's, seen from the
+ * front) is nearly at right angles to the direction away from the centroid. */
 RowMatrix3
 cloudNormals (const Surface& s, pcl::KdTreeFLANN<pcl::PointXYZ>& tree, const pcl::PointCloud<pcl::PointXYZ>& cloud)
 {
@@ -53,9 +57,10 @@ cloudNormals (const Surface& s, pcl::KdTreeFLANN<pcl::PointXYZ>& tree, const pcl
   using Edge = std::pair<double, std::pair<int, int>>; // (weight, (from, to))
   std::priority_queue<Edge, std::vector<Edge>, std::greater<Edge>> queue;
   int oriented = 0;
+  std::vector<int> piece;
   while (oriented < count)
   {
-    // Seed each piece at its point farthest from the centroid, normal pointing outward.
+    // Each piece is seeded at its point farthest from the centroid; its sign is settled below.
     int seed = -1;
     double far = -1;
     for (int i = 0; i < count; ++i)
@@ -64,8 +69,7 @@ cloudNormals (const Surface& s, pcl::KdTreeFLANN<pcl::PointXYZ>& tree, const pcl
         far = (s.vertices.row (i) - centroid).squaredNorm ();
         seed = i;
       }
-    if (n.row (seed).dot (s.vertices.row (seed) - centroid) < 0)
-      n.row (seed) *= -1.0;
+    piece.clear ();
     queue.push ({0.0, {seed, seed}});
     while (!queue.empty ())
     {
@@ -77,11 +81,18 @@ cloudNormals (const Surface& s, pcl::KdTreeFLANN<pcl::PointXYZ>& tree, const pcl
       if (n.row (to).dot (n.row (edge.first)) < 0)
         n.row (to) *= -1.0;
       done[static_cast<std::size_t> (to)] = 1;
+      piece.push_back (to);
       ++oriented;
       for (auto j : neighbours[static_cast<std::size_t> (to)])
         if (!done[static_cast<std::size_t> (j)])
           queue.push ({1.0 - std::abs (n.row (to).dot (n.row (j))), {to, j}});
     }
+    double outward = 0;
+    for (int i : piece)
+      outward += n.row (i).dot (s.vertices.row (i) - centroid);
+    if (outward < 0)
+      for (int i : piece)
+        n.row (i) *= -1.0;
   }
   return n;
 }

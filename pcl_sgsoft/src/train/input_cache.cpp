@@ -19,8 +19,9 @@ cachedStoredInputs (const std::string& mesh_path, const Surface& surface, const 
   for (char c : std::string ("inputs-v2") + std::to_string (o.centres) + "," + std::to_string (o.group_size) + "," +
                     std::to_string (o.ungroup_k) + "," + std::to_string (o.spectral.eigenpairs) + "," +
                     std::to_string (inputChannels (o)) + (o.local.area_weighted ? "" : ",vertex-averaged") +
-                    // Clouds: Voronoi-fan Laplacian and propagated normals (older cached clouds are stale).
-                    (surface.isPointCloud () ? ",cloud-v2" : ""))
+                    // Clouds: Voronoi-fan Laplacian and propagated normals, each piece oriented
+                    // outward on the whole (older cached clouds are stale).
+                    (surface.isPointCloud () ? ",cloud-v3" : ""))
     key = (key ^ static_cast<unsigned char> (c)) * 1099511628211ull;
   std::ostringstream name;
   name << fs::path (mesh_path).stem ().string () << '-' << std::hex << key << ".sgi";
