@@ -11,6 +11,7 @@
 #include <pcl_sgsoft/eval/evaluation.h>
 #include <pcl_sgsoft/eval/pcl_baselines.h>
 #include <pcl_sgsoft/eval/report.h>
+#include <pcl_sgsoft/train/train_config.h>
 #include <pcl_sgsoft/vis/line_plot.h>
 
 #include <pcl/console/print.h>
@@ -87,6 +88,11 @@ main (int argc, char** argv)
   app.add_option ("--split", split, "test, or train (for choosing options; never for reported figures)")->capture_default_str ()
       ->check (CLI::IsMember ({"test", "train"}));
   app.add_option ("--classes", classes, "Only these shape classes, comma-separated (e.g. david,michael,victoria)");
+  std::vector<std::string> sources;
+  app.add_option ("--sources", sources,
+                  "Only pairs with these source shapes, comma-separated; FIRST..LAST names a range "
+                  "(e.g. tr_reg_070..tr_reg_079 with --split train: the held-out subject as validation)")
+      ->delimiter (',');
   app.add_option ("--radius", method_options.radius, "Support radius of FPFH/SHOT in units of sqrt(area) (0: tuned)");
   app.add_option ("--model", method_options.model_path, "SGSoft model file (default: the shipped default model)");
   app.add_option ("--threads", method_options.threads, "Threads")->capture_default_str ();
@@ -123,6 +129,7 @@ main (int argc, char** argv)
     options.map.refine = !raw;
     options.progress = !quiet;
     options.classes = splitCommas (classes);
+    options.sources = expandShapeNames (sources);
     options.map.zoomout.orthogonal = app.count ("--zoomout-free") == 0;
     if (zoomout.size () == 3)
     {

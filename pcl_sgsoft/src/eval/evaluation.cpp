@@ -144,6 +144,18 @@ selectedPairs (const BenchmarkDataset& dataset, const EvaluationOptions& options
     pairs.erase (std::remove_if (pairs.begin (), pairs.end (), [&] (const ShapePair& p) { return !wanted (p.source); }),
                  pairs.end ());
   }
+  for (const auto& name : options.sources)
+    if (std::none_of (dataset.shapes.begin (), dataset.shapes.end (), [&] (const BenchmarkShape& s) { return s.name == name; }))
+      throw std::runtime_error (dataset.root + ": no shape named " + name + " (--sources)");
+  if (!options.sources.empty ())
+  {
+    const auto wanted = [&] (int s) {
+      const auto& name = dataset.shapes[static_cast<std::size_t> (s)].name;
+      return std::find (options.sources.begin (), options.sources.end (), name) != options.sources.end ();
+    };
+    pairs.erase (std::remove_if (pairs.begin (), pairs.end (), [&] (const ShapePair& p) { return !wanted (p.source); }),
+                 pairs.end ());
+  }
   pairs = evenlySpacedPairs (pairs, options.max_pairs);
   if (pairs.empty ())
     throw std::runtime_error (dataset.root + ": no pairs to evaluate with these options");

@@ -20,6 +20,7 @@ struct EvaluationOptions
   int max_pairs = 0;                ///< evenly spaced subset of this many pairs; 0 = all
   bool training_split = false;      ///< evaluate on training pairs (for tuning baselines), never on test
   std::vector<std::string> classes; ///< restrict to these shape classes (empty = all)
+  std::vector<std::string> sources; ///< restrict to pairs whose source is one of these shapes (empty = all)
   std::string save_maps_dir;        ///< write SRC__TGT.map files here when not empty
   std::string cache_dir;            ///< geodesic cache; empty = no disk cache
   bool progress = true;             ///< progress lines on stderr
