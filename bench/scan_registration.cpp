@@ -122,7 +122,10 @@ main (int argc, char** argv)
   std::uint64_t seed = 1;
   // In units of the body's sqrt(area) (about 1.3 m for an adult): chosen on --split train.
   double inlier = 0.02, icp = 0.02, normal_radius = 0.02, feature_radius = 0.06, leaf = 0.015;
+  std::string human_model = "models/human.sgsoft", zero_shot_model = "models/zero_shot.sgsoft";
   app.add_option ("--data", data, "Benchmark data folder")->capture_default_str ();
+  app.add_option ("--human-model", human_model, "The default model")->capture_default_str ();
+  app.add_option ("--zero-shot-model", zero_shot_model, "The zero-shot model")->capture_default_str ();
   app.add_option ("--split", split, "FAUST_r shapes: test (080-099) or train (000-079)")
       ->check (CLI::IsMember ({"test", "train"}))
       ->capture_default_str ();
@@ -140,8 +143,8 @@ main (int argc, char** argv)
   CLI11_PARSE (app, argc, argv);
   try
   {
-    const std::map<std::string, SGSoftModel::ConstPtr> models{{"SGSoft human", SGSoftModel::load ("models/human.sgsoft")},
-                                                             {"SGSoft zero-shot", SGSoftModel::load ("models/zero_shot.sgsoft")}};
+    const std::map<std::string, SGSoftModel::ConstPtr> models{{"SGSoft human", SGSoftModel::load (human_model)},
+                                                             {"SGSoft zero-shot", SGSoftModel::load (zero_shot_model)}};
     const int first = split == "test" ? 80 : 0, count = split == "test" ? 20 : 80;
     std::mt19937_64 rng (seed);
     std::normal_distribution<double> gauss (0.0, 1.0);
