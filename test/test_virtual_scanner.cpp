@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
+
 using namespace pcl::sgsoft;
 
 TEST (VirtualScanner, SeesTheNearHemisphereOfASphere)
@@ -74,4 +77,34 @@ TEST (VirtualScanner, ViewsAroundTheBodyAndBadInputs)
   VirtualScanOptions o;
   o.direction.setZero ();
   EXPECT_THROW (virtualScan (sgsoft_test::makeSphere (500), o), std::invalid_argument);
+}
+
+TEST (VirtualScanner, TrainingScansAreReproducibleAndSeeMoreFromAllRound)
+{
+  const Surface sphere = sgsoft_test::makeSphere (3000);
+  const auto seen = [&] (const VirtualScan& scan) {
+    std::vector<char> hit (static_cast<std::size_t> (sphere.numVertices ()), 0);
+    for (int v : scan.source_vertex)
+    {
+      EXPECT_TRUE (v >= 0 && v < sphere.numVertices ());
+      hit[static_cast<std::size_t> (v)] = 1;
+    }
+    return std::count (hit.begin (), hit.end (), 1) / double (sphere.numVertices ());
+  };
+  std::mt19937_64 a (11), b (11);
+  const VirtualScan one = randomTrainingScan (sphere, a), same = randomTrainingScan (sphere, b);
+  EXPECT_EQ (one.surface.vertices, same.surface.vertices);
+  EXPECT_EQ (one.source_vertex, same.source_vertex);
+  // A single sensor sees at most half the sphere; three or four spread around it see most of it.
+  TrainingScanOptions single, all_round;
+  single.second_sensor = 0.0;
+  all_round.all_round = 1.0;
+  for (int k = 0; k < 5; ++k)
+  {
+    std::mt19937_64 rng (k);
+    const VirtualScan front = randomTrainingScan (sphere, rng, single);
+    EXPECT_LT (seen (front), 0.55);
+    EXPECT_GT (front.surface.numVertices (), 1000);
+    EXPECT_GT (seen (randomTrainingScan (sphere, rng, all_round)), 0.8);
+  }
 }

@@ -159,12 +159,14 @@ aroundTheBody (int count)
 }
 
 VirtualScan
-virtualScanAroundTheBody (const Surface& mesh, int views, const VirtualScanOptions& options)
+virtualScanFrom (const Surface& mesh, const std::vector<Eigen::Vector3d>& directions, const VirtualScanOptions& options)
 {
+  if (directions.empty ())
+    throw std::invalid_argument ("virtualScanFrom: at least one direction");
   VirtualScan merged;
   std::vector<Eigen::RowVector3d> points;
   VirtualScanOptions o = options;
-  for (const Eigen::Vector3d& direction : aroundTheBody (views))
+  for (const Eigen::Vector3d& direction : directions)
   {
     o.direction = direction;
     const VirtualScan one = virtualScan (mesh, o);
@@ -173,11 +175,48 @@ virtualScanAroundTheBody (const Surface& mesh, int views, const VirtualScanOptio
       points.push_back (one.surface.vertices.row (i));
     merged.source_vertex.insert (merged.source_vertex.end (), one.source_vertex.begin (), one.source_vertex.end ());
   }
-  merged.surface.origin = mesh.origin + " (" + std::to_string (views) + "-view scan)";
+  merged.surface.origin = mesh.origin + " (" + std::to_string (directions.size ()) + "-view scan)";
   merged.surface.vertices.resize (static_cast<Eigen::Index> (points.size ()), 3);
   for (std::size_t i = 0; i < points.size (); ++i)
     merged.surface.vertices.row (static_cast<Eigen::Index> (i)) = points[i];
   return merged;
+}
+
+VirtualScan
+virtualScanAroundTheBody (const Surface& mesh, int views, const VirtualScanOptions& options)
+{
+  return virtualScanFrom (mesh, aroundTheBody (views), options);
+}
+
+VirtualScan
+randomTrainingScan (const Surface& mesh, std::mt19937_64& rng, const TrainingScanOptions& options)
+{
+  std::uniform_real_distribution<double> u (0.0, 1.0);
+  // A heading all round the body and a sensor from a little below to well above the waist.
+  const auto looking = [] (double heading, double elevation) {
+    return Eigen::Vector3d (std::sin (heading) * std::cos (elevation), -std::sin (elevation),
+                            -std::cos (heading) * std::cos (elevation));
+  };
+  // Drawn only when asked for, so that scans drawn without it stay as they were.
+  const bool all_round = options.all_round > 0 && u (rng) < options.all_round;
+  const double heading = 2 * M_PI * u (rng), elevation = -0.3 + 0.9 * u (rng);
+  std::vector<Eigen::Vector3d> directions{looking (heading, elevation)};
+  if (all_round)
+  {
+    const int sensors = u (rng) < 0.5 ? 3 : 4;
+    for (int k = 1; k < sensors; ++k)
+      directions.push_back (looking (heading + 2 * M_PI * k / sensors + 0.4 * (u (rng) - 0.5), -0.3 + 0.9 * u (rng)));
+  }
+  else if (u (rng) < options.second_sensor) // a second sensor roughly opposite
+    directions.push_back (looking (heading + M_PI + (u (rng) - 0.5), -0.3 + 0.9 * u (rng)));
+  VirtualScanOptions o;
+  // About 2,500-8,000 returns in all (a body fills some 40% of its silhouette's rectangle), so
+  // that the scan is described as it is, not through a working proxy.
+  o.rows = o.cols = static_cast<int> ((80 + 60 * u (rng)) / std::sqrt (static_cast<double> (directions.size ())));
+  o.noise = 0.004 * u (rng);
+  o.dropout = 0.2 * u (rng);
+  o.seed = rng ();
+  return virtualScanFrom (mesh, directions, o);
 }
 
 } // namespace sgsoft

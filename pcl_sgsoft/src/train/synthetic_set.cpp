@@ -8,6 +8,7 @@
 #include <pcl_sgsoft/synth/augmentation.h>
 #include <pcl_sgsoft/synth/body_sampler.h>
 #include <pcl_sgsoft/synth/human_template.h>
+#include <pcl_sgsoft/synth/virtual_scanner.h>
 #include <pcl_sgsoft/train/input_cache.h>
 
 #include <chrono>
@@ -25,7 +26,15 @@ namespace pcl {
 namespace sgsoft {
 namespace {
 
-constexpr int kVariantKinds = 14;
+constexpr int kVariantKinds = 16;
+
+/** Kinds saved as point clouds (PLY). */
+bool
+isCloudKind (int k)
+{
+  const int kind = k % kVariantKinds;
+  return kind == 2 || kind == 5 || kind >= 14;
+}
 
 /** Isotropic Gaussian noise of \a sigma (absolute units) on every point, as a scanner adds. */
 AnchoredSurface
@@ -91,10 +100,21 @@ makeVariant (const AnchoredSurface& body, int k, std::mt19937_64& rng)
   // the first twelve kinds). Area ratio between the two ends 3-40, log-uniform. Between the first
   // and last tenths of the vertices along the best direction that gave 2.0-10.6 on the first five
   // bodies; the FAUST_a meshes measure 3.1-5.5 the same way (bench/triangulation_probe).
-  default:
+  case 12:
+  case 13:
   {
     const double edge = 0.013 + 0.007 * u (rng), ratio = std::exp (std::log (3.0) + (std::log (40.0) - std::log (3.0)) * u (rng));
     return remeshGraded (body, edge, ratio, rng);
+  }
+  // What a depth sensor sees (added after the first fourteen kinds): one or two views.
+  default:
+  {
+    const VirtualScan scan = randomTrainingScan (body.surface, rng);
+    AnchoredSurface out;
+    out.surface = scan.surface;
+    for (int v : scan.source_vertex)
+      out.anchors.push_back (body.anchors[static_cast<std::size_t> (v)]);
+    return out;
   }
   }
 }
@@ -144,7 +164,8 @@ variantKind (int k)
       "noisy partial point cloud (plane cut)", "remeshing + geodesic-ball cut", "coarse remeshing",
       "fine remeshing + decimation", "remeshing + rotation and anisotropic scaling",
       "anisotropic remeshing (stretched triangles, uneven density)", "anisotropic remeshing (stretched triangles, uneven density)",
-      "graded remeshing (density growing across the body)", "graded remeshing (density growing across the body)"};
+      "graded remeshing (density growing across the body)", "graded remeshing (density growing across the body)",
+      "virtual scan (one or two sensors)", "virtual scan (one or two sensors)"};
   return kinds[k % kVariantKinds];
 }
 
@@ -180,7 +201,7 @@ buildSyntheticSet (const SyntheticSetOptions& o, const ShapeInputOptions* input_
     {
       char name[64];
       std::snprintf (name, sizeof name, "body%04d_v%02d", b, k);
-      const bool cloud = k % kVariantKinds == 2 || k % kVariantKinds == 5;
+      const bool cloud = isCloudKind (k);
       SyntheticShapeFile f;
       f.name = name;
       f.mesh_path = (dir / "shapes" / (std::string (name) + (cloud ? ".ply" : ".off"))).string ();

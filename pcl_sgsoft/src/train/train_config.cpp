@@ -182,6 +182,8 @@ readData (Reader& r, const nlohmann::json& d, TrainConfig& c)
   r.get (d, "parts", c.data.parts);
   r.get (d, "midline_radius", c.data.midline_radius);
   r.get (d, "remeshed_variants", c.data.remeshed_variants);
+  r.get (d, "scan_variants", c.data.scan_variants);
+  r.get (d, "scan_all_round", c.data.scans.all_round);
   r.range (d, "remesh_edge", c.data.remesh_edge_min, c.data.remesh_edge_max, 1.0);
   r.range (d, "decimate_keep", c.data.decimate_keep_min, c.data.decimate_keep_max, 1.0);
   if (d.contains ("makehuman_onto_template"))

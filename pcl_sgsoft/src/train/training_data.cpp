@@ -4,6 +4,7 @@
 #include <pcl_sgsoft/mesh/surface_io.h>
 #include <pcl_sgsoft/mesh/surface_properties.h>
 #include <pcl_sgsoft/synth/augmentation.h>
+#include <pcl_sgsoft/synth/virtual_scanner.h>
 #include <pcl_sgsoft/train/input_cache.h>
 #include <pcl_sgsoft/train/training_data.h>
 
@@ -22,31 +23,64 @@ namespace pcl {
 namespace sgsoft {
 namespace {
 
+/** Where a variant of a training shape is cached, named \a label and keyed by the shape file and
+ * \a tag (what made it), so a rerun reuses it. */
+fs::path
+variantBase (const std::string& mesh_path, const std::string& label, const std::string& tag, const std::string& cache_dir,
+             std::uint64_t& key)
+{
+  key = hashFile (mesh_path);
+  for (char c : tag)
+    key = (key ^ static_cast<unsigned char> (c)) * 1099511628211ull;
+  std::ostringstream name;
+  name << fs::path (mesh_path).stem ().string () << '-' << label << '-' << std::hex << key;
+  const fs::path base = fs::path (cache_dir.empty () ? fs::temp_directory_path ().string () : cache_dir) / "variants" / name.str ();
+  fs::create_directories (base.parent_path ());
+  return base;
+}
+
+/** A cached variant's anchors, or false when it is not cached yet. */
+bool
+readCachedAnchors (const std::string& shape, const std::string& anchors, std::vector<int>& original_vertex)
+{
+  original_vertex.clear ();
+  if (!fs::exists (shape) || !fs::exists (anchors))
+    return false;
+  std::ifstream in (anchors);
+  for (int a; in >> a;)
+    original_vertex.push_back (a);
+  return true;
+}
+
+/** Stores a variant: the anchors first, since a variant counts as cached only once its shape exists too. */
+void
+writeVariant (const std::string& shape, const std::string& anchors, const Surface& surface, const std::vector<int>& original_vertex)
+{
+  writeFileAtomically (anchors, [&] (std::ostream& out) {
+    for (int a : original_vertex)
+      out << a << "\n";
+  });
+  if (surface.isPointCloud ())
+    savePly (shape, surface);
+  else
+    saveOff (shape, surface);
+}
+
 /** Variant \a k of a training shape: another triangulation, each vertex anchored to the
- * original vertex it was traced to. Kept as OFF + anchors in the cache (deterministic per
- * shape, variant and options, so a rerun reuses it). */
+ * original vertex it was traced to. Kept as OFF + anchors in the cache. */
 std::string
 cachedVariant (const std::string& mesh_path, const Surface& surface, int k, const RegisteredSetOptions& o,
                std::vector<int>& original_vertex)
 {
-  std::uint64_t key = hashFile (mesh_path);
-  for (char c : "variant-v1," + std::to_string (k) + "," + std::to_string (o.remesh_edge_min) + "," +
-                    std::to_string (o.remesh_edge_max) + "," + std::to_string (o.decimate_keep_min) + "," +
-                    std::to_string (o.decimate_keep_max))
-    key = (key ^ static_cast<unsigned char> (c)) * 1099511628211ull;
-  std::ostringstream name;
-  name << fs::path (mesh_path).stem ().string () << "-v" << k << '-' << std::hex << key;
-  const fs::path base = fs::path (o.cache_dir.empty () ? fs::temp_directory_path ().string () : o.cache_dir) / "variants" / name.str ();
+  std::uint64_t key = 0;
+  const fs::path base = variantBase (mesh_path, "v" + std::to_string (k), "variant-v1," + std::to_string (k) + "," + std::to_string (o.remesh_edge_min) +
+                                                    "," + std::to_string (o.remesh_edge_max) + "," +
+                                                    std::to_string (o.decimate_keep_min) + "," +
+                                                    std::to_string (o.decimate_keep_max),
+                                     o.cache_dir, key);
   const std::string off = base.string () + ".off", anchors = base.string () + ".anchors";
-  original_vertex.clear ();
-  if (fs::exists (off) && fs::exists (anchors))
-  {
-    std::ifstream in (anchors);
-    for (int a; in >> a;)
-      original_vertex.push_back (a);
+  if (readCachedAnchors (off, anchors, original_vertex))
     return off;
-  }
-  fs::create_directories (base.parent_path ());
   std::mt19937_64 rng (key);
   std::uniform_real_distribution<double> u (0.0, 1.0);
   const AnchoredSurface start = anchorToItself (surface);
@@ -63,14 +97,29 @@ cachedVariant (const std::string& mesh_path, const Surface& surface, int k, cons
     const double e = edge (), stretch = 1.8 + 1.7 * u (rng), variation = 0.3 + 0.4 * u (rng);
     v = remeshAnisotropic (start, e, stretch, variation, rng);
   }
-  // The anchors first: a variant counts as cached only once its mesh exists too.
-  writeFileAtomically (anchors, [&] (std::ostream& out) {
-    for (int a : v.anchors)
-      out << a << "\n";
-  });
-  saveOff (off, v.surface);
+  writeVariant (off, anchors, v.surface, v.anchors);
   original_vertex = v.anchors;
   return off;
+}
+
+/** Scan \a k of a training shape (randomTrainingScan()): a point cloud, each point anchored to the
+ * mesh vertex it came from. Kept as PLY + anchors in the cache. */
+std::string
+cachedScan (const std::string& mesh_path, const Surface& surface, int k, const RegisteredSetOptions& o,
+            std::vector<int>& original_vertex)
+{
+  std::uint64_t key = 0;
+  // Scans drawn without all-round sensors keep their first key (and their cached files).
+  const std::string tag = "scan-v1," + std::to_string (k) + (o.scans.all_round > 0 ? ",all-round " + std::to_string (o.scans.all_round) : "");
+  const fs::path base = variantBase (mesh_path, "scan" + std::to_string (k), tag, o.cache_dir, key);
+  const std::string ply = base.string () + ".ply", anchors = base.string () + ".anchors";
+  if (readCachedAnchors (ply, anchors, original_vertex))
+    return ply;
+  std::mt19937_64 rng (key);
+  const VirtualScan scan = randomTrainingScan (surface, rng, o.scans);
+  writeVariant (ply, anchors, scan.surface, scan.source_vertex);
+  original_vertex = scan.source_vertex;
+  return ply;
 }
 
 const BenchmarkShape&
@@ -136,15 +185,19 @@ loadRegisteredSet (const RegisteredSetOptions& o, const ShapeInputOptions& input
           s.anchor[static_cast<std::size_t> (shape_gt[k])] = gt[k];
       const std::vector<int> original_anchor = s.anchor;
       out.push_back (std::move (s));
-      for (int k = 0; &out == &shapes && k < o.remeshed_variants; ++k)
+      // Remeshed variants for training only; scans for validation too, so that it covers them.
+      const int variants = &out == &shapes ? o.remeshed_variants : 0;
+      for (int k = 0; k < variants + o.scan_variants; ++k)
       {
         AnchoredShape v;
         std::vector<int> original_vertex;
-        const std::string path = cachedVariant (info.mesh_path, surface, k, o, original_vertex);
+        const bool scan = k >= variants;
+        const std::string path = scan ? cachedScan (info.mesh_path, surface, k - variants, o, original_vertex)
+                                      : cachedVariant (info.mesh_path, surface, k, o, original_vertex);
         const Surface variant = loadSurface (path);
         if (static_cast<int> (original_vertex.size ()) != variant.numVertices ())
-          throw std::runtime_error (path + ": anchors file does not match the mesh (delete the cached variant)");
-        v.name = info.name + "-v" + std::to_string (k);
+          throw std::runtime_error (path + ": anchors file does not match the shape (delete the cached variant)");
+        v.name = info.name + (scan ? "-scan" + std::to_string (k - variants) : "-v" + std::to_string (k));
         v.inputs = cachedShapeInputs (path, variant, input_options, o.cache_dir);
         v.anchor.resize (original_vertex.size ());
         for (std::size_t i = 0; i < original_vertex.size (); ++i)

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <random>
 #include <vector>
 
 namespace pcl {
@@ -49,11 +50,34 @@ virtualScan (const Surface& mesh, const VirtualScanOptions& options = VirtualSca
 std::vector<Eigen::Vector3d>
 aroundTheBody (int count);
 
+/** \brief Scans \a mesh from each of \a directions (the other settings of \a options, seeds
+ * \a options.seed, +1, ...) and merges the returns into one cloud, each remembering its source vertex.
+ * \throws std::invalid_argument without directions, or as virtualScan() */
+VirtualScan
+virtualScanFrom (const Surface& mesh, const std::vector<Eigen::Vector3d>& directions,
+                 const VirtualScanOptions& options = VirtualScanOptions ());
+
 /** \brief Scans \a mesh from each of aroundTheBody (\a views) directions (the other settings of
  * \a options, seeds \a options.seed, +1, ...) and merges the returns into one cloud, each
  * remembering its source vertex. */
 VirtualScan
 virtualScanAroundTheBody (const Surface& mesh, int views, const VirtualScanOptions& options = VirtualScanOptions ());
+
+/** \brief How often randomTrainingScan() uses more than one sensor. */
+struct TrainingScanOptions
+{
+  double second_sensor = 0.25; ///< probability of a second sensor roughly opposite the first
+  /** Probability of 3 or 4 sensors spread around the body instead (as sgsoft_eval
+   * --partial-views 4 merges them); 0 leaves the draws exactly as they were without it. */
+  double all_round = 0.0;
+};
+
+/** \brief A scan of a body standing along +y as training material: one sensor from a random
+ * heading and elevation (-0.3 to 0.6 rad), more as \a options says, 80-140 rays a side (fewer
+ * with several sensors: about 2,500-8,000 returns in all), depth noise up to 0.004 sqrt(area)
+ * and dropout up to 20%. */
+VirtualScan
+randomTrainingScan (const Surface& mesh, std::mt19937_64& rng, const TrainingScanOptions& options = TrainingScanOptions ());
 
 } // namespace sgsoft
 } // namespace pcl

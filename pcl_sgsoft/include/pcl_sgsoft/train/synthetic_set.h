@@ -29,12 +29,13 @@ struct SyntheticSetOptions
   std::string body_variety = "narrow";
 };
 
-/** \brief What variant \a k of a body is. Variants cycle through fourteen kinds: isotropic
+/** \brief What variant \a k of a body is. Variants cycle through sixteen kinds: isotropic
  * remeshing, decimation, a noisy point cloud, remeshing with a plane cut and jitter,
  * decimation with jitter, a noisy partial point cloud, a geodesic-ball cut, a coarse
  * remeshing, remeshing then decimation (uneven triangles), rotation with anisotropic scaling,
- * twice anisotropic remeshing (stretched triangles, uneven density, see remeshAnisotropic())
- * and twice graded remeshing (density growing across the body, see remeshGraded()). */
+ * twice anisotropic remeshing (stretched triangles, uneven density, see remeshAnisotropic()),
+ * twice graded remeshing (density growing across the body, see remeshGraded()) and twice a
+ * virtual scan (randomTrainingScan()). Sets of at most fourteen variants are as they were. */
 std::string
 variantKind (int k);
 

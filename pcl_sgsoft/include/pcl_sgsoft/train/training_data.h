@@ -7,6 +7,7 @@
 #include <pcl_sgsoft/field/correspondence_field.h>
 #include <pcl_sgsoft/field/template_parts.h>
 #include <pcl_sgsoft/model/shape_inputs.h>
+#include <pcl_sgsoft/synth/virtual_scanner.h>
 
 #include <memory>
 #include <string>
@@ -52,6 +53,11 @@ struct RegisteredSetOptions
   int remeshed_variants = 0;
   double remesh_edge_min = 0.011, remesh_edge_max = 0.02; ///< isotropic edge length, units of sqrt(area)
   double decimate_keep_min = 0.6, decimate_keep_max = 0.95; ///< fraction of vertices decimation keeps
+  /** \brief Virtual scans of each training and validation shape (randomTrainingScan(): one or two
+   * sensors from random headings, noise, dropout), as point clouds anchored through the points'
+   * source vertices. 0 = none. */
+  int scan_variants = 0;
+  TrainingScanOptions scans; ///< how many sensors those scans use
 };
 
 /** \brief Builds the template (symmetry from its own .vts/.sym.vts, mirror-consistent geodesic parts,
