@@ -9,9 +9,10 @@
 //     when the rotation is off by more than 5 degrees.
 //
 // The pipeline (examples/scan_registration_pipeline.h): both scans thinned by a voxel grid, SGSoft
-// descriptors, reciprocal nearest descriptors, CorrespondenceRejectorSampleConsensus, ICP. On
-// single-view scans the descriptors agree less than on whole shapes: bench/scan_registration gives
-// the success rate against PCL's FPFH + SampleConsensusPrerejective pipeline (docs/BENCHMARKS.md).
+// descriptors, PCL's SampleConsensusPrerejective over them (as PCL's tutorial does with FPFH),
+// ICP. It registered more training pairs than reciprocal matches with RANSAC (the header's other
+// SGSoft pipeline). On single-view scans the descriptors agree less than on whole shapes:
+// bench/scan_registration gives the success rates against PCL's FPFH pipeline (docs/BENCHMARKS.md).
 #include "scan_registration_pipeline.h"
 
 #include <pcl_sgsoft/mesh/pcl_conversions.h>
@@ -75,11 +76,12 @@ main (int argc, char** argv)
       auto target = pcl::sgsoft::toPointCloud (pcl::sgsoft::loadSurface (argv[2]));
       float leaf = 0;
       const auto scale = scaleFor (*target, leaf);
-      const auto r = scan_registration::registerWithSGSoft (thinned (source, leaf), thinned (target, leaf), model, scale);
+      const auto r =
+          scan_registration::registerWithSGSoftPrerejective (thinned (source, leaf), thinned (target, leaf), model, scale);
       if (!r.found)
         throw std::runtime_error ("no rigid motion found (" + std::to_string (r.inliers) + " of " +
-                                  std::to_string (r.candidates) + " descriptor matches agree)");
-      std::cout << r.inliers << " of " << r.candidates << " descriptor matches agree; motion SOURCE -> TARGET:\n"
+                                  std::to_string (r.candidates) + " points agree)");
+      std::cout << r.inliers << " of " << r.candidates << " points agree; motion SOURCE -> TARGET:\n"
                 << r.motion << "\n";
       return 0;
     }
@@ -100,11 +102,12 @@ main (int argc, char** argv)
 
     float leaf = 0;
     const auto scale = scaleFor (*side, leaf);
-    const auto r = scan_registration::registerWithSGSoft (thinned (moved, leaf), thinned (side, leaf), model, scale);
+    const auto r =
+        scan_registration::registerWithSGSoftPrerejective (thinned (moved, leaf), thinned (side, leaf), model, scale);
     const Eigen::Matrix3f residual = r.motion.topLeftCorner<3, 3> () * motion.linear ();
     const double degrees = Eigen::AngleAxisf (residual).angle () * 180.0 / kPi;
     std::cout << "scans of " << front->size () << " and " << side->size () << " points, views 50 degrees apart; "
-              << r.inliers << " of " << r.candidates << " descriptor matches agree; rotation error "
+              << r.inliers << " of " << r.candidates << " points agree; rotation error "
               << (r.found ? degrees : 180.0) << " degrees (" << r.seconds_features + r.seconds_coarse + r.seconds_icp
               << " s)\n";
     return r.found && degrees <= 5.0 ? 0 : 1;
