@@ -102,6 +102,22 @@ TEST (Evaluation, OracleScoresZeroWithoutFlipsAndSavesMaps)
   EXPECT_EQ (again.mean_error, r.mean_error);
 }
 
+TEST (Evaluation, SourcesKeepOnlyTheirPairsAndUnknownNamesAreRefused)
+{
+  const std::string dir = sgsoft_test::freshDirectory ("tiny_sources");
+  sgsoft_test::writeTinyBenchmark (dir + "/data", 3);
+  const auto dataset = BenchmarkDataset::open (dir + "/data");
+  EvaluationOptions o;
+  o.progress = false;
+  o.sources = {"blob1"};
+  const auto r = evaluate (OracleMethod (), dataset, o);
+  ASSERT_EQ (r.pairs.size (), 2u);
+  for (const auto& p : r.pairs)
+    EXPECT_EQ (p.source, "blob1");
+  o.sources = {"blob1", "blob9"};
+  EXPECT_THROW (evaluate (OracleMethod (), dataset, o), std::runtime_error);
+}
+
 TEST (Evaluation, PartialModeScoresWhatTheScanSaw)
 {
   const std::string dir = sgsoft_test::freshDirectory ("tiny_partial");

@@ -135,27 +135,21 @@ std::vector<ShapePair>
 selectedPairs (const BenchmarkDataset& dataset, const EvaluationOptions& options)
 {
   std::vector<ShapePair> pairs = options.training_split ? dataset.trainingPairs () : dataset.testPairs ();
-  if (!options.classes.empty ())
-  {
-    const auto wanted = [&] (int s) {
-      const auto& c = dataset.shapes[static_cast<std::size_t> (s)].shape_class;
-      return std::find (options.classes.begin (), options.classes.end (), c) != options.classes.end ();
+  // Keeps the pairs whose source shape has its \a field among \a wanted (all when none are wanted).
+  const auto keepSourcesWith = [&] (const std::vector<std::string>& wanted, std::string BenchmarkShape::*field) {
+    if (wanted.empty ())
+      return;
+    const auto unwanted = [&] (const ShapePair& p) {
+      const std::string& value = dataset.shapes[static_cast<std::size_t> (p.source)].*field;
+      return std::find (wanted.begin (), wanted.end (), value) == wanted.end ();
     };
-    pairs.erase (std::remove_if (pairs.begin (), pairs.end (), [&] (const ShapePair& p) { return !wanted (p.source); }),
-                 pairs.end ());
-  }
+    pairs.erase (std::remove_if (pairs.begin (), pairs.end (), unwanted), pairs.end ());
+  };
   for (const auto& name : options.sources)
     if (std::none_of (dataset.shapes.begin (), dataset.shapes.end (), [&] (const BenchmarkShape& s) { return s.name == name; }))
       throw std::runtime_error (dataset.root + ": no shape named " + name + " (--sources)");
-  if (!options.sources.empty ())
-  {
-    const auto wanted = [&] (int s) {
-      const auto& name = dataset.shapes[static_cast<std::size_t> (s)].name;
-      return std::find (options.sources.begin (), options.sources.end (), name) != options.sources.end ();
-    };
-    pairs.erase (std::remove_if (pairs.begin (), pairs.end (), [&] (const ShapePair& p) { return !wanted (p.source); }),
-                 pairs.end ());
-  }
+  keepSourcesWith (options.classes, &BenchmarkShape::shape_class);
+  keepSourcesWith (options.sources, &BenchmarkShape::name);
   pairs = evenlySpacedPairs (pairs, options.max_pairs);
   if (pairs.empty ())
     throw std::runtime_error (dataset.root + ": no pairs to evaluate with these options");
