@@ -335,6 +335,33 @@ TEST (Augmentation, CutsKeepOnePieceAndAnchorsAndRigidMotionsKeepAnchors)
   EXPECT_LT (maxOf (anchorDisplacements (start, jittered)), 0.006);
 }
 
+TEST (SyntheticSet, ScanKindsAreAnchoredPointClouds)
+{
+  SyntheticSetOptions o;
+  o.makehuman_dir = SGSOFT_TEST_MAKEHUMAN_DIR;
+  o.directory = sgsoft_test::freshDirectory ("synthetic_scans");
+  o.bodies = 1;
+  o.variants = 16; // every kind once; the last two are virtual scans
+  o.template_vertices = 1500;
+  const auto files = buildSyntheticSet (o);
+  ASSERT_EQ (files.size (), 16u);
+  const HumanTemplate t = loadHumanTemplate (o.directory);
+  for (int k : {14, 15})
+  {
+    SCOPED_TRACE (variantKind (k));
+    EXPECT_NE (variantKind (k).find ("virtual scan"), std::string::npos);
+    const Surface scan = loadSurface (files[static_cast<std::size_t> (k)].mesh_path);
+    EXPECT_TRUE (scan.isPointCloud ());
+    std::ifstream in (files[static_cast<std::size_t> (k)].anchors_path);
+    std::vector<int> anchors;
+    for (int a; in >> a;)
+      anchors.push_back (a);
+    ASSERT_EQ (static_cast<int> (anchors.size ()), scan.numVertices ());
+    for (int a : anchors)
+      ASSERT_TRUE (a >= 0 && a < t.surface.numVertices ());
+  }
+}
+
 TEST (SyntheticSet, BuildsResumablyWithAnchorsForEveryVertex)
 {
   SyntheticSetOptions o;
