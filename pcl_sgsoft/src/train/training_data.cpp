@@ -73,11 +73,10 @@ cachedVariant (const std::string& mesh_path, const Surface& surface, int k, cons
                std::vector<int>& original_vertex)
 {
   std::uint64_t key = 0;
-  const fs::path base = variantBase (mesh_path, "v" + std::to_string (k), "variant-v1," + std::to_string (k) + "," + std::to_string (o.remesh_edge_min) +
-                                                    "," + std::to_string (o.remesh_edge_max) + "," +
-                                                    std::to_string (o.decimate_keep_min) + "," +
-                                                    std::to_string (o.decimate_keep_max),
-                                     o.cache_dir, key);
+  const std::string tag = "variant-v1," + std::to_string (k) + "," + std::to_string (o.remesh_edge_min) + "," +
+                          std::to_string (o.remesh_edge_max) + "," + std::to_string (o.decimate_keep_min) + "," +
+                          std::to_string (o.decimate_keep_max);
+  const fs::path base = variantBase (mesh_path, "v" + std::to_string (k), tag, o.cache_dir, key);
   const std::string off = base.string () + ".off", anchors = base.string () + ".anchors";
   if (readCachedAnchors (off, anchors, original_vertex))
     return off;
@@ -110,7 +109,8 @@ cachedScan (const std::string& mesh_path, const Surface& surface, int k, const R
 {
   std::uint64_t key = 0;
   // Scans drawn without all-round sensors keep their first key (and their cached files).
-  const std::string tag = "scan-v1," + std::to_string (k) + (o.scans.all_round > 0 ? ",all-round " + std::to_string (o.scans.all_round) : "");
+  const std::string tag =
+      "scan-v1," + std::to_string (k) + (o.scans.all_round > 0 ? ",all-round " + std::to_string (o.scans.all_round) : "");
   const fs::path base = variantBase (mesh_path, "scan" + std::to_string (k), tag, o.cache_dir, key);
   const std::string ply = base.string () + ".ply", anchors = base.string () + ".anchors";
   if (readCachedAnchors (ply, anchors, original_vertex))
