@@ -92,20 +92,44 @@ LazyModel::LazyModel (std::string path) : path_ (std::move (path)) {}
 
 LazyModel::LazyModel (SGSoftModel::ConstPtr model) : model_ (std::move (model)) {}
 
-const SGSoftModel&
-LazyModel::get () const
+void
+LazyModel::load () const
 {
   if (!model_)
     model_ = SGSoftModel::load (path ());
+  identity_ = model_->identity ();
+}
+
+const SGSoftModel&
+LazyModel::get () const
+{
+  // A load that throws leaves the flag unset: the next caller tries again and reports the error.
+  std::call_once (loaded_, [this] { load (); });
   return *model_;
 }
 
 const std::string&
 LazyModel::identity () const
 {
-  if (identity_.empty ())
-    identity_ = get ().identity ();
+  get ();
   return identity_;
+}
+
+void
+LazyModel::prefetch () const
+{
+  if (prefetching_.valid ())
+    return;
+  // What it throws is thrown again by the get() that needs the model.
+  prefetching_ = std::async (std::launch::async, [this] {
+                   try
+                   {
+                     get ();
+                   }
+                   catch (...)
+                   {
+                   }
+                 }).share ();
 }
 
 std::string
@@ -126,6 +150,7 @@ describeFile (const std::string& path, const LazyModel& model, const ShapeLoadOp
 {
   if (accept_descriptor_files && isDescriptorFile (path))
     return readDescriptorFile (path);
+  model.prefetch (); // loads beside the shape file's reading
   DescribedFile d;
   d.path = path;
   auto t = std::chrono::steady_clock::now ();
@@ -160,7 +185,7 @@ describeFiles (const std::vector<std::string>& paths, const LazyModel& model, co
 {
   const auto needsModel = [&] (const std::string& path) { return !(accept_descriptor_files && isDescriptorFile (path)); };
   if (std::any_of (paths.begin (), paths.end (), needsModel))
-    model.identity (); // LazyModel loads on first use and is not shared safely before that
+    model.prefetch (); // from here the shapes' threads may share the model
   std::vector<DescribedFile> described;
   described.reserve (paths.size ());
   for (std::size_t i = 0; i < paths.size (); i += 2)

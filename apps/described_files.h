@@ -10,6 +10,8 @@
 #include <pcl_sgsoft/registration/dense_map.h>
 
 #include <memory>
+#include <future>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -31,6 +33,12 @@ public:
   const std::string&
   identity () const;
 
+  /** Starts loading the model (and its identity) on a thread of its own, so that reading the
+   * shapes overlaps it; get() and identity() wait for it. Once prefetch() has been called, or the
+   * model has been loaded, get() and identity() may be called from any thread. */
+  void
+  prefetch () const;
+
   /** The model file (the default's path when none was named). */
   std::string
   path () const;
@@ -40,9 +48,14 @@ public:
   named () const;
 
 private:
+  void
+  load () const;
+
   std::string path_;
+  mutable std::once_flag loaded_;
   mutable pcl::sgsoft::SGSoftModel::ConstPtr model_;
   mutable std::string identity_;
+  mutable std::shared_future<void> prefetching_; // last: destroyed first, while model_ still exists
 };
 
 /** How the apps load a shape file: validation and repair, then the working resolution above

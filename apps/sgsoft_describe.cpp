@@ -7,37 +7,14 @@
 #include "cli.h"
 #include "described_files.h"
 
-#include <pcl_sgsoft/atomic_file.h>
-#include <pcl_sgsoft/point_types.h>
+#include <pcl_sgsoft/model/descriptor_file.h>
 
 #include <pcl/console/print.h>
-#include <pcl/io/pcd_io.h>
 
 #include <filesystem>
 #include <iostream>
 
 using namespace pcl::sgsoft;
-
-namespace {
-
-void
-writeSignaturePcd (const std::string& path, const DescriptorMatrix& descriptors)
-{
-  constexpr int dim = pcl::SGSoftSignature64::descriptorSize ();
-  if (descriptors.cols () != dim)
-    throw std::runtime_error (path + ": --pcd needs " + std::to_string (dim) + "-dimensional descriptors, the model gives " +
-                              std::to_string (descriptors.cols ()));
-  pcl::PointCloud<pcl::SGSoftSignature64> cloud;
-  cloud.resize (static_cast<std::size_t> (descriptors.rows ()));
-  for (Eigen::Index i = 0; i < descriptors.rows (); ++i)
-    std::copy (descriptors.row (i).data (), descriptors.row (i).data () + dim, cloud[static_cast<std::size_t> (i)].descriptor);
-  replaceFileAtomically (path, [&] (const std::string& temporary) {
-    if (pcl::io::savePCDFileBinary (temporary, cloud) < 0)
-      throw std::runtime_error (path + ": cannot write the PCD file");
-  });
-}
-
-} // namespace
 
 int
 main (int argc, char** argv)
@@ -67,7 +44,7 @@ main (int argc, char** argv)
               << described.seconds_load + described.seconds_describe << " s)\n";
     if (!pcd_path.empty ())
     {
-      writeSignaturePcd (pcd_path, described.shape.descriptors);
+      saveSignaturePcd (pcd_path, described.shape.descriptors);
       std::cout << "pcd: " << pcd_path << "\n";
     }
   });

@@ -76,8 +76,8 @@ main (int argc, char** argv)
     const std::string dir = data + "/FAUST_r/vtx_5k";
     registerPclBaselines ();
     // Each model is loaded once for the whole run.
-    const std::vector<std::pair<std::string, sgsoft_apps::LazyModel>> models{
-        {"human", sgsoft_apps::LazyModel ("models/human.sgsoft")}, {"zero_shot", sgsoft_apps::LazyModel ("models/zero_shot.sgsoft")}};
+    const sgsoft_apps::LazyModel human ("models/human.sgsoft"), zero_shot ("models/zero_shot.sgsoft");
+    const std::vector<std::pair<std::string, const sgsoft_apps::LazyModel*>> models{{"human", &human}, {"zero_shot", &zero_shot}};
     std::map<std::string, std::map<int, std::vector<double>>> errors; // method -> views -> per pair
     std::map<int, std::vector<double>> seen;                          // views -> fraction of common points seen
     for (int p = 0; p < pairs; ++p)
@@ -109,7 +109,7 @@ main (int argc, char** argv)
         };
         for (const auto& [name, model] : models)
         {
-          const auto m = sgsoft_apps::matchFiles (scan_path, target_path, model, DenseMapOptions (), sgsoft_apps::Directions::Forward);
+          const auto m = sgsoft_apps::matchFiles (scan_path, target_path, *model, DenseMapOptions (), sgsoft_apps::Directions::Forward);
           score ("SGSoft " + name, m.source_to_target);
         }
         for (const char* baseline : {"fpfh", "shot"})

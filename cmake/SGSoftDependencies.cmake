@@ -13,6 +13,9 @@ find_package(Torch REQUIRED)
 find_package(Threads REQUIRED)
 # The BLAS behind Debian's alternatives (OpenBLAS with libopenblas0-pthread): descriptor matching.
 find_package(BLAS REQUIRED)
+# liblzf (liblzf-dev): unpacks binary_compressed PCD files without PCL's io library.
+find_path(LZF_INCLUDE_DIR lzf.h PATH_SUFFIXES liblzf REQUIRED)
+find_library(LZF_LIBRARY lzf REQUIRED)
 include(CGAL_Eigen3_support)
 if(NOT TARGET CGAL::Eigen3_support)
   message(FATAL_ERROR "CGAL's Eigen3 support is required by the heat method")

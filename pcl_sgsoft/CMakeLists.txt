@@ -73,8 +73,12 @@ target_include_directories(pcl_sgsoft PUBLIC
 target_include_directories(pcl_sgsoft SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 target_link_libraries(pcl_sgsoft
   PRIVATE ${CMAKE_DL_LIBS}
-  PUBLIC Eigen3::Eigen ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES} ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES} FLANN::FLANN
-  PRIVATE CGAL::CGAL CGAL::Eigen3_support nlohmann_json::nlohmann_json Threads::Threads)
+  PUBLIC Eigen3::Eigen ${PCL_COMMON_LIBRARIES} ${PCL_SEARCH_LIBRARIES} ${PCL_KDTREE_LIBRARIES} FLANN::FLANN
+  PRIVATE CGAL::CGAL CGAL::Eigen3_support nlohmann_json::nlohmann_json Threads::Threads ${LZF_LIBRARY})
+# Not PCL's io library: the library reads every format itself (mesh/raw_readers.cpp), and libpcl_io
+# loads VTK and about forty more libraries, 0.04 s at the start of every program. Programs that
+# use pcl::io themselves link ${PCL_IO_LIBRARIES}.
+target_include_directories(pcl_sgsoft SYSTEM PRIVATE ${LZF_INCLUDE_DIR})
 if(OpenMP_CXX_FOUND)
   target_link_libraries(pcl_sgsoft PRIVATE OpenMP::OpenMP_CXX)
 endif()

@@ -16,6 +16,7 @@ packages=(
   nlohmann-json3-dev  # reports and model configuration
   libcli11-dev        # the apps' command lines
   libfaiss-dev        # sgsoft_index: nearest descriptors across a repository
+  liblzf-dev          # binary_compressed PCD files (without PCL's io library and its VTK)
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   xvfb xauth
   time                # /usr/bin/time: peak memory in the benchmark scripts

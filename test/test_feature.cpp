@@ -2,6 +2,7 @@
 #include "support/test_shapes.h"
 
 #include <pcl_sgsoft/features/sgsoft_feature.h>
+#include <pcl_sgsoft/model/descriptor_file.h>
 #include <pcl_sgsoft/mesh/pcl_conversions.h>
 
 #include <pcl/io/pcd_io.h>
@@ -123,6 +124,24 @@ TEST (SGSoftFeatureEstimation, PointTypeWorksWithPclKdTree)
   ASSERT_EQ (header.fields.size (), 1u);
   EXPECT_EQ (header.fields[0].name, "sgsoft64");
   EXPECT_EQ (header.fields[0].count, 64u);
+}
+
+TEST (SGSoftFeatureEstimation, SignaturePcdWithoutPclIoReadsBackThroughPcl)
+{
+  // saveSignaturePcd writes the PCD itself (the library does not link PCL's io): PCL must read
+  // it as the point type, value for value.
+  DescriptorMatrix d = DescriptorMatrix::Random (123, 64);
+  const std::string path = sgsoft_test::freshDirectory ("signature_pcd") + "/described.pcd";
+  saveSignaturePcd (path, d);
+  pcl::PointCloud<pcl::SGSoftSignature64> back;
+  ASSERT_EQ (pcl::io::loadPCDFile (path, back), 0);
+  ASSERT_EQ (back.size (), 123u);
+  EXPECT_EQ (back.width, 123u);
+  EXPECT_EQ (back.height, 1u);
+  for (std::size_t i = 0; i < back.size (); ++i)
+    for (int k = 0; k < 64; ++k)
+      ASSERT_EQ (back[i].descriptor[k], d (static_cast<Eigen::Index> (i), k)) << "point " << i << ", value " << k;
+  EXPECT_THROW (saveSignaturePcd (path, DescriptorMatrix::Random (5, 32)), std::runtime_error);
 }
 
 TEST (SGSoftFeatureEstimation, EmptyInputFailsCleanly)

@@ -76,6 +76,11 @@ TEST (SurfaceIo, PointCloudsFromPcdAndFacelessPly)
   EXPECT_TRUE (from_pcd.isPointCloud ());
   EXPECT_EQ (from_pcd.numVertices (), 50);
   EXPECT_NEAR (from_pcd.vertices (49, 1), 0.2 * 49, 1e-5);
+  // binary_compressed as PCL writes it (LZF, unpacked here by liblzf, not PCL's io).
+  pcl::io::savePCDFileBinaryCompressed (dir + "/lzf.pcd", cloud);
+  const Surface from_lzf = loadSurface (dir + "/lzf.pcd");
+  ASSERT_EQ (from_lzf.numVertices (), 50);
+  EXPECT_TRUE (from_lzf.vertices.isApprox (from_pcd.vertices, 1e-12));
 
   Surface cloud_surface = from_pcd;
   savePly (dir + "/c.ply", cloud_surface);

@@ -63,7 +63,18 @@ ScopedSearchThreads::~ScopedSearchThreads ()
 
 namespace {
 std::atomic<int> thread_cap{0};
+thread_local bool serial_loops = false;
 } // namespace
+
+ScopedSerialLoops::ScopedSerialLoops (bool serial) : previous_ (serial_loops)
+{
+  serial_loops = previous_ || serial;
+}
+
+ScopedSerialLoops::~ScopedSerialLoops ()
+{
+  serial_loops = previous_;
+}
 
 int
 availableCores ()
@@ -95,7 +106,7 @@ keepEigenOnOneThread ()
 int
 threadLimit ()
 {
-  return availableCores ();
+  return serial_loops ? 1 : availableCores ();
 }
 
 } // namespace sgsoft

@@ -1,8 +1,7 @@
 #include <pcl_sgsoft/descriptors/laplacian.h>
 #include <pcl_sgsoft/mesh/local_triangulation.h>
 
-#include <Spectra/MatOp/SparseSymMatProd.h>
-#include <Spectra/SymGEigsShiftSolver.h>
+#include <Spectra/SymEigsShiftSolver.h>
 
 #include <Eigen/SparseCholesky>
 
@@ -66,16 +65,19 @@ surfaceLaplacian (const Surface& surface)
 
 namespace {
 
-/** y = (L - sigma M)^-1 x for Spectra's shift-and-invert mode. L - sigma M is symmetric positive
- * definite for the negative shifts used here, so a sparse LDL^T factorisation does (Spectra's
- * own operator factorises it with a general sparse LU, several times slower). */
-class ShiftInvertLDLT
+/** y = (A - sigma I)^-1 x for Spectra's shift-and-invert mode, where A = M^-1/2 L M^-1/2 is the
+ * standard symmetric form of L phi = lambda M phi (M is diagonal):
+ * (A - sigma I)^-1 = M^1/2 (L - sigma M)^-1 M^1/2. L - sigma M is symmetric positive definite for
+ * the negative shifts used here, so a sparse LDL^T factorisation does (Spectra's own operator
+ * factorises it with a general sparse LU, several times slower). The standard form spares
+ * Lanczos the mass-matrix products of the generalised one (15% of the solve). */
+class ShiftInvertStandardForm
 {
 public:
   using Scalar = double;
 
-  ShiftInvertLDLT (const Eigen::SparseMatrix<double>& stiffness, const Eigen::SparseMatrix<double>& mass)
-    : stiffness_ (stiffness), mass_ (mass)
+  ShiftInvertStandardForm (const Eigen::SparseMatrix<double>& stiffness, const Eigen::VectorXd& mass)
+    : stiffness_ (stiffness), mass_ (mass), root_mass_ (mass.cwiseSqrt ()), scaled_ (mass.size ())
   {}
 
   Eigen::Index rows () const { return stiffness_.rows (); }
@@ -84,7 +86,12 @@ public:
   void
   set_shift (double sigma)
   {
-    solver_.compute (stiffness_ - sigma * mass_);
+    // Through a sparse diagonal: the stiffness need not store every diagonal entry.
+    Eigen::SparseMatrix<double> shift (rows (), cols ());
+    shift.reserve (Eigen::VectorXi::Constant (rows (), 1));
+    for (Eigen::Index i = 0; i < rows (); ++i)
+      shift.insert (i, i) = sigma * mass_[i];
+    solver_.compute (stiffness_ - shift);
     if (solver_.info () != Eigen::Success)
       throw std::runtime_error ("smallestEigenpairs: the shifted Laplacian could not be factorised");
   }
@@ -92,12 +99,24 @@ public:
   void
   perform_op (const double* x_in, double* y_out) const
   {
-    Eigen::Map<Eigen::VectorXd> (y_out, rows ()) = solver_.solve (Eigen::Map<const Eigen::VectorXd> (x_in, rows ()));
+    scaled_ = root_mass_.cwiseProduct (Eigen::Map<const Eigen::VectorXd> (x_in, rows ()));
+    Eigen::Map<Eigen::VectorXd> y (y_out, rows ());
+    y = solver_.solve (scaled_);
+    y.array () *= root_mass_.array ();
+  }
+
+  /** The generalised problem's eigenvectors (M-orthonormal) from the standard form's (orthonormal). */
+  Eigen::MatrixXd
+  generalisedVectors (const Eigen::MatrixXd& standard) const
+  {
+    return standard.array ().colwise () / root_mass_.array ();
   }
 
 private:
   const Eigen::SparseMatrix<double>& stiffness_;
-  const Eigen::SparseMatrix<double>& mass_;
+  const Eigen::VectorXd& mass_;
+  Eigen::VectorXd root_mass_;
+  mutable Eigen::VectorXd scaled_; // Spectra calls perform_op from one thread
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;
 };
 
@@ -110,19 +129,11 @@ smallestEigenpairs (const Laplacian& laplacian, int count)
   if (count < 1 || count >= n)
     throw std::invalid_argument ("smallestEigenpairs: " + std::to_string (count) + " eigenpairs asked of a " +
                                  std::to_string (n) + "-vertex surface");
-  Eigen::SparseMatrix<double> mass (n, n);
-  mass.reserve (Eigen::VectorXi::Constant (n, 1));
-  for (Eigen::Index i = 0; i < n; ++i)
-    mass.insert (i, i) = laplacian.mass[i];
-  using ShiftInvert = ShiftInvertLDLT;
-  using MassProduct = Spectra::SparseSymMatProd<double>;
-  ShiftInvert op (laplacian.stiffness, mass);
-  MassProduct bop (mass);
+  ShiftInvertStandardForm op (laplacian.stiffness, laplacian.mass);
   // A small negative shift keeps L - sigma M positive definite despite the zero eigenvalue;
   // eigenvalues scale as 1 / area, so the shift does too.
   const double sigma = -1e-3 / laplacian.mass.sum ();
-  Spectra::SymGEigsShiftSolver<ShiftInvert, MassProduct, Spectra::GEigsMode::ShiftInvert> eigs (
-      op, bop, count, std::min<Eigen::Index> (n, 2 * count + 1), sigma);
+  Spectra::SymEigsShiftSolver<ShiftInvertStandardForm> eigs (op, count, std::min<Eigen::Index> (n, 2 * count + 1), sigma);
   eigs.init ();
   eigs.compute (Spectra::SortRule::LargestMagn, 1000, 1e-8, Spectra::SortRule::SmallestAlge);
   if (eigs.info () != Spectra::CompInfo::Successful)
@@ -130,7 +141,7 @@ smallestEigenpairs (const Laplacian& laplacian, int count)
                               " eigenpairs");
   Eigenpairs out;
   out.values = eigs.eigenvalues ();
-  out.vectors = eigs.eigenvectors ();
+  out.vectors = op.generalisedVectors (eigs.eigenvectors ());
   out.mass = laplacian.mass;
   return out;
 }

@@ -343,6 +343,7 @@ evaluate (const DescriptorMethod& method, const BenchmarkDataset& dataset, const
   ShapeStore shapes (method, dataset, options);
   DenseMapOptions map_options = options.map;
   map_options.metric = method.metric ();
+  map_options.whole_raw_map = true; // every report gives the raw maps' figures too
   std::vector<double> all_errors, all_raw_errors;
   int current_target = -1;
   std::shared_ptr<const DistanceMatrix> target_distances;

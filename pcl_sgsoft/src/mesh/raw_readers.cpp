@@ -3,7 +3,9 @@
 
 #include <pcl_sgsoft/mesh/surface_error.h>
 
-#include <pcl/io/lzf.h>
+// liblzf (Debian's liblzf-dev), the LZF that PCL's binary_compressed PCD files use: PCL's own copy
+// lives in libpcl_io, which loads VTK and about forty more libraries (0.04 s) into every program.
+#include <lzf.h>
 
 #include <algorithm>
 #include <cmath>
@@ -229,7 +231,7 @@ readPcdFile (const std::string& path, std::size_t max_vertices)
   std::uint32_t sizes[2];
   std::memcpy (sizes, body.data (), sizeof sizes);
   std::vector<char> unpacked (bytes);
-  if (bytes > 0 && pcl::lzfDecompress (body.data () + sizeof sizes, sizes[0], unpacked.data (), static_cast<unsigned int> (bytes)) != bytes)
+  if (bytes > 0 && lzf_decompress (body.data () + sizeof sizes, sizes[0], unpacked.data (), static_cast<unsigned int> (bytes)) != bytes)
     throw SurfaceError (path + ": PCD compressed data does not unpack to its " + std::to_string (h.points) + " points (corrupt file)");
   return pcdPacked (h, unpacked.data (), axis_field, true);
 }

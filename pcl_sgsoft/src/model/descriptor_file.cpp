@@ -1,5 +1,6 @@
 #include <pcl_sgsoft/atomic_file.h>
 #include <pcl_sgsoft/model/descriptor_file.h>
+#include <pcl_sgsoft/point_types.h>
 
 #include "../binary_io.h"
 
@@ -107,6 +108,27 @@ fileHash (const std::string& path)
   while (in.read (buffer.data (), static_cast<std::streamsize> (buffer.size ())) || in.gcount () > 0)
     h = fnv1a (buffer.data (), static_cast<std::size_t> (in.gcount ()), h);
   return h;
+}
+
+void
+saveSignaturePcd (const std::string& path, const DescriptorMatrix& descriptors)
+{
+  constexpr int dim = pcl::SGSoftSignature64::descriptorSize ();
+  static_assert (sizeof (pcl::SGSoftSignature64) == dim * sizeof (float), "the point is its descriptor alone");
+  if (descriptors.cols () != dim)
+    throw std::runtime_error (path + ": a PCD file of pcl::SGSoftSignature64 needs " + std::to_string (dim) +
+                              "-dimensional descriptors, these have " + std::to_string (descriptors.cols ()));
+  const std::string points = std::to_string (descriptors.rows ());
+  writeFileAtomically (
+      path,
+      [&] (std::ostream& out) {
+        out << "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS sgsoft64\nSIZE 4\nTYPE F\nCOUNT " << dim
+            << "\nWIDTH " << points << "\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS " << points << "\nDATA binary\n";
+        // DescriptorMatrix is row-major: point after point, as PCL lays out its binary data.
+        out.write (reinterpret_cast<const char*> (descriptors.data ()),
+                   static_cast<std::streamsize> (descriptors.size () * sizeof (float)));
+      },
+      true);
 }
 
 void

@@ -2,6 +2,8 @@
 
 #include <pcl_sgsoft/geodesics/centre_directions.h>
 
+#include <unsupported/Eigen/SpecialFunctions>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -12,11 +14,13 @@ namespace {
 
 using Matrix = EigenNetwork::Matrix;
 
-/** GELU as LibTorch computes it by default (with erf, not the tanh approximation). */
+/** GELU as LibTorch computes it by default (with erf, not the tanh approximation). Eigen's
+ * vectorised erf (a rational fit, a few ulp on [-4, 4]) is several times faster than std::erf,
+ * which took a third of the forward pass. */
 void
 gelu (Matrix& x)
 {
-  x = x.unaryExpr ([] (float v) { return 0.5f * v * (1.0f + std::erf (v * 0.70710678118654752f)); });
+  x.array () = 0.5f * x.array () * (1.0f + (x.array () * 0.70710678118654752f).erf ());
 }
 
 float

@@ -4,11 +4,14 @@
 #include <pcl_sgsoft/atomic_file.h>
 
 #include "../binary_io.h"
+#include "../blas_threads.h"
+#include <pcl_sgsoft/threads.h>
 #include <pcl_sgsoft/mesh/surface_properties.h>
 #include <pcl_sgsoft/mesh/surface_validation.h>
 #include <pcl_sgsoft/mesh/vertex_subset.h>
 
 #include <chrono>
+#include <exception>
 #include <future>
 #include <cmath>
 #include <fstream>
@@ -90,8 +93,10 @@ inputsOfReferencedVertices (const Surface& surface, const ShapeInputOptions& o, 
   const int n = unit.numVertices ();
   ShapeInputs in;
 
-  // The geodesic, spectral and local stages are independent: they run side by side (the
-  // spectral one is the longest; the local frames share their core with the geodesics).
+  // The geodesic, spectral and local stages are independent: they run side by side. The spectral
+  // one is the longest. On fewer than three cores the local frames follow the geodesics on one
+  // thread, beside the spectral stage on the other: three stages on two cores slowed each other
+  // (a 5k shape's inputs took 0.16 s of wall time that way, against 0.11 s for two).
   DescriptorMatrix hks, wks, local;
   Eigenpairs eig;
   auto spectral = std::async (std::launch::async, [&] {
@@ -101,35 +106,54 @@ inputsOfReferencedVertices (const Surface& surface, const ShapeInputOptions& o, 
     wks = waveKernelSignature (eig, o.spectral).array ().max (1e-12f).log ().matrix ();
     t.spectral = secondsSince (start);
   });
-  auto local_frames = std::async (std::launch::async, [&] {
+  const auto localStage = [&] {
     const auto start = std::chrono::steady_clock::now ();
     local = localFrameDescriptors (unit, o.local);
     t.local = secondsSince (start);
-  });
+  };
+  const bool local_beside = threadLimit () >= 3;
+  std::future<void> local_frames;
+  if (local_beside)
+    local_frames = std::async (std::launch::async, localStage);
 
-  const auto start = std::chrono::steady_clock::now ();
-  const auto solver = makeGeodesicSolver (unit);
-  const int g = std::min (o.centres, n);
-  const auto fps = farthestPointSampling (*solver, g);
-  in.centres = fps.centres;
-  const int m = std::min (o.group_size, n);
-  in.groups = groupVertices (fps.distances, m);
-  in.group_distances.resize (g, m);
-  for (int c = 0; c < g; ++c)
-    for (int k = 0; k < m; ++k)
-      in.group_distances (c, k) = std::max (0.0f, fps.distances (c, in.groups (c, k)));
-  in.ungroup = ungroupingWeights (fps.distances, std::min (o.ungroup_k, g), o.ungroup_power, o.ungroup_eps);
-  in.centre_distances.resize (g, g);
-  for (int a = 0; a < g; ++a)
-    for (int b = 0; b < g; ++b)
-      in.centre_distances (a, b) = a == b ? 0.0f : std::max (0.0f, 0.5f * (fps.distances (a, in.centres[b]) +
-                                                                          fps.distances (b, in.centres[a])));
-  t.geodesics = secondsSince (start);
-  // Both are waited for before either rethrows what it threw (the stages share this frame).
+  std::exception_ptr failed;
+  try
+  {
+    const ScopedSerialLoops one_thread_here (!local_beside);
+    const auto start = std::chrono::steady_clock::now ();
+    const auto solver = makeGeodesicSolver (unit);
+    const int g = std::min (o.centres, n);
+    const auto fps = farthestPointSampling (*solver, g);
+    in.centres = fps.centres;
+    const int m = std::min (o.group_size, n);
+    in.groups = groupVertices (fps.distances, m);
+    in.group_distances.resize (g, m);
+    for (int c = 0; c < g; ++c)
+      for (int k = 0; k < m; ++k)
+        in.group_distances (c, k) = std::max (0.0f, fps.distances (c, in.groups (c, k)));
+    in.ungroup = ungroupingWeights (fps.distances, std::min (o.ungroup_k, g), o.ungroup_power, o.ungroup_eps);
+    in.centre_distances.resize (g, g);
+    for (int a = 0; a < g; ++a)
+      for (int b = 0; b < g; ++b)
+        in.centre_distances (a, b) = a == b ? 0.0f : std::max (0.0f, 0.5f * (fps.distances (a, in.centres[b]) +
+                                                                            fps.distances (b, in.centres[a])));
+    t.geodesics = secondsSince (start);
+    if (!local_beside)
+      localStage ();
+  }
+  catch (...)
+  {
+    failed = std::current_exception ();
+  }
+  // Every stage is waited for before any error is rethrown (the stages share this frame).
   spectral.wait ();
-  local_frames.wait ();
+  if (local_frames.valid ())
+    local_frames.wait ();
+  if (failed)
+    std::rethrow_exception (failed);
   spectral.get ();
-  local_frames.get ();
+  if (local_frames.valid ())
+    local_frames.get ();
 
   in.features.resize (n, hks.cols () + wks.cols () + local.cols ());
   in.features << hks, wks, local;

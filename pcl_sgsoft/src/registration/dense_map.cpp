@@ -10,6 +10,28 @@ namespace pcl {
 namespace sgsoft {
 namespace {
 
+/** The source's nearest descriptors among the target's, for every source vertex, or, when the map
+ * is refined and the whole raw map is not asked for, for the vertices refinement reads (the
+ * others -1): for a 5k shape 1500 rows instead of 5000, a search that was a third of matching. */
+std::vector<int>
+initialMap (const DescriptorMatrix& source_descriptors, const DescriptorMatrix& target_descriptors, const DenseMapOptions& o)
+{
+  const auto n = source_descriptors.rows ();
+  if (!o.refine || o.whole_raw_map)
+    return exactNearestNeighbours (source_descriptors, target_descriptors, o.metric).index;
+  const std::vector<int> rows = zoomOutSourceSample (static_cast<int> (n), o.zoomout);
+  if (static_cast<Eigen::Index> (rows.size ()) == n)
+    return exactNearestNeighbours (source_descriptors, target_descriptors, o.metric).index;
+  DescriptorMatrix query (static_cast<Eigen::Index> (rows.size ()), source_descriptors.cols ());
+  for (std::size_t i = 0; i < rows.size (); ++i)
+    query.row (static_cast<Eigen::Index> (i)) = source_descriptors.row (rows[i]);
+  const std::vector<int> found = exactNearestNeighbours (query, target_descriptors, o.metric).index;
+  std::vector<int> map (static_cast<std::size_t> (n), -1);
+  for (std::size_t i = 0; i < rows.size (); ++i)
+    map[static_cast<std::size_t> (rows[i])] = found[i];
+  return map;
+}
+
 std::vector<int>
 refined (const DescribedShape& source, const DescribedShape& target, const std::vector<int>& map,
          const DenseMapOptions& o, const DescriptorMatrix& source_descriptors)
@@ -61,7 +83,7 @@ denseMap (const DescribedShape& source, const DescribedShape& target, const Dens
   const ScopedSearchThreads threads; // once for all the searches below
   DenseMap out;
   auto t = Clock::now ();
-  out.raw = exactNearestNeighbours (source.descriptors, target.descriptors, o.metric).index;
+  out.raw = initialMap (source.descriptors, target.descriptors, o);
   out.seconds_search = secondsSince (t);
   t = Clock::now ();
   out.source_to_target = refined (source, target, out.raw, o, source.descriptors);
@@ -84,7 +106,7 @@ denseMap (const DescribedShape& source, const DescribedShape& target, const Dens
   out.tried_alternative = true;
 
   std::vector<int> flipped =
-      refined (source, target, exactNearestNeighbours (mirror, target.descriptors, o.metric).index, o, mirror);
+      refined (source, target, initialMap (mirror, target.descriptors, o), o, mirror);
   std::vector<int> combined =
       refined (source, target, combinedByRegion (source, target, out.source_to_target, flipped, o.region_basis), o,
                source.descriptors);

@@ -125,6 +125,13 @@ pointMapFromFunctionalMap (const Eigenpairs& source, const Eigenpairs& target, c
 }
 
 std::vector<int>
+zoomOutSourceSample (int source_vertices, const ZoomOutOptions& o)
+{
+  std::mt19937_64 rng (o.seed); // the first draw of zoomOut()'s generator
+  return sampleRows (source_vertices, o.samples, rng);
+}
+
+std::vector<int>
 zoomOut (const Eigenpairs& source, const Eigenpairs& target, const std::vector<int>& source_to_target,
          const ZoomOutOptions& o, const DescriptorMatrix* source_descriptors, const DescriptorMatrix* target_descriptors)
 {
@@ -134,10 +141,6 @@ zoomOut (const Eigenpairs& source, const Eigenpairs& target, const std::vector<i
   if (static_cast<int> (source_to_target.size ()) != ns)
     throw std::invalid_argument ("zoomOut: the map has " + std::to_string (source_to_target.size ()) +
                                  " entries for a source of " + std::to_string (ns) + " vertices");
-  for (int t : source_to_target)
-    if (t < 0 || t >= nt)
-      throw std::invalid_argument ("zoomOut: the map names target vertex " + std::to_string (t) + " of " +
-                                   std::to_string (nt));
   const int available = static_cast<int> (std::min (source.vectors.cols (), target.vectors.cols ()));
   if (o.initial_size < 1 || o.step < 1 || o.final_size < o.initial_size || o.final_size > available)
     throw std::invalid_argument ("zoomOut: basis sizes " + std::to_string (o.initial_size) + " to " +
@@ -153,6 +156,13 @@ zoomOut (const Eigenpairs& source, const Eigenpairs& target, const std::vector<i
   std::mt19937_64 rng (o.seed);
   const std::vector<int> source_rows = sampleRows (ns, o.samples, rng);
   const std::vector<int> target_rows = sampleRows (nt, o.samples, rng);
+  for (int x : source_rows)
+  {
+    const int t = source_to_target[static_cast<std::size_t> (x)];
+    if (t < 0 || t >= nt)
+      throw std::invalid_argument ("zoomOut: the map names target vertex " + std::to_string (t) + " of " +
+                                   std::to_string (nt) + " (at source vertex " + std::to_string (x) + ")");
+  }
 
   // The map of the sampled source vertices only, as it grows with the basis.
   std::vector<int> sampled_map (source_to_target.size ());

@@ -55,6 +55,13 @@ saveDescriptorFile (const std::string& path, const DescriptorFile& d);
 DescriptorFile
 loadDescriptorFile (const std::string& path);
 
+/** \brief Writes \a descriptors (64 columns) to \a path as a binary PCD file of
+ * pcl::SGSoftSignature64 points, atomically: what pcl::io::savePCDFileBinary writes for that point
+ * type, without linking PCL's io library (which loads VTK). \throws std::runtime_error naming
+ * \a path when the descriptors are not 64-dimensional or the file cannot be written. */
+void
+saveSignaturePcd (const std::string& path, const DescriptorMatrix& descriptors);
+
 /** \brief FNV-1a of a file's bytes (the shape_hash of descriptor files). */
 std::uint64_t
 fileHash (const std::string& path);

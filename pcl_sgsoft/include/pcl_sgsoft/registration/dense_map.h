@@ -40,6 +40,10 @@ struct DenseMapOptions
 {
   DescriptorMetric metric = DescriptorMetric::Cosine; ///< how the descriptors are compared
   bool refine = true; ///< ZoomOut with \a zoomout
+  /** Search every source vertex's nearest descriptor before refinement, so that DenseMap::raw is
+   * whole (the harness reports raw figures). Otherwise refinement searches only the vertices it
+   * reads, and its result is the same. */
+  bool whole_raw_map = false;
   ZoomOutOptions zoomout;
   bool left_right = false; ///< make the left-right decision (needs surfaces and mirrored descriptors)
   /** ... when the (refined) map's orientation score is below this (+1 keeps orientation
@@ -60,7 +64,10 @@ enum class MapChoice
 struct DenseMap
 {
   std::vector<int> source_to_target;
-  std::vector<int> raw; ///< the nearest-neighbour map before refinement and decision
+  /** The nearest-neighbour map before refinement and decision. With refinement and without
+   * DenseMapOptions::whole_raw_map only ZoomOut's sample is searched (zoomOutSourceSample(), the
+   * vertices refinement reads) and the other entries are -1. */
+  std::vector<int> raw;
   double orientation = 0.0;  ///< mapOrientation() score of the returned map (0 without surfaces)
   bool tried_alternative = false; ///< the mirrored and combined candidates were made
   MapChoice choice = MapChoice::Direct;

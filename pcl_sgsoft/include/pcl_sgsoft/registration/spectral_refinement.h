@@ -69,8 +69,15 @@ pointMapFromFunctionalMap (const Eigenpairs& source, const Eigenpairs& target, c
                            const std::vector<int>& query_rows = {}, const std::vector<int>& reference_rows = {},
                            const DescriptorGuide& guide = DescriptorGuide ());
 
+/** \brief The source vertices whose matches zoomOut() reads from the map it is given (its sample
+ * of options.samples vertices, ascending; every vertex when samples is 0 or at least
+ * \a source_vertices). A caller may search matches for these alone. */
+std::vector<int>
+zoomOutSourceSample (int source_vertices, const ZoomOutOptions& options = ZoomOutOptions ());
+
 /** \brief Refines \a source_to_target (one target vertex per source vertex) by ZoomOut; with
- * options.descriptor_weight > 0, \a source_descriptors and \a target_descriptors guide it.
+ * options.descriptor_weight > 0, \a source_descriptors and \a target_descriptors guide it. Only
+ * the entries of zoomOutSourceSample() are read (the others may be -1); every vertex is mapped.
  * \throws std::invalid_argument when the map does not fit the bases, the options do not fit
  *         the eigenpairs the bases hold, or descriptors are asked for and do not fit */
 std::vector<int>
