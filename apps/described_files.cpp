@@ -1,7 +1,9 @@
 #include "described_files.h"
+#include "parallel_items.h"
 
 #include <pcl_sgsoft/eval/sgsoft_method.h>
 #include <pcl_sgsoft/mesh/surface_io.h>
+#include <pcl_sgsoft/threads.h>
 
 #include <algorithm>
 #include <chrono>
@@ -144,6 +146,12 @@ LazyModel::named () const
   return !path_.empty ();
 }
 
+int
+describingWorkers ()
+{
+  return std::max (2, pcl::sgsoft::threadLimit () / 2);
+}
+
 DescribedFile
 describeFile (const std::string& path, const LazyModel& model, const ShapeLoadOptions& load_options,
               bool accept_descriptor_files)
@@ -186,18 +194,11 @@ describeFiles (const std::vector<std::string>& paths, const LazyModel& model, co
   const auto needsModel = [&] (const std::string& path) { return !(accept_descriptor_files && isDescriptorFile (path)); };
   if (std::any_of (paths.begin (), paths.end (), needsModel))
     model.prefetch (); // from here the shapes' threads may share the model
-  std::vector<DescribedFile> described;
-  described.reserve (paths.size ());
-  for (std::size_t i = 0; i < paths.size (); i += 2)
-  {
-    std::future<DescribedFile> second;
-    if (i + 1 < paths.size ())
-      second = std::async (std::launch::async,
-                           [&, i] { return describeFile (paths[i + 1], model, load_options, accept_descriptor_files); });
-    described.push_back (describeFile (paths[i], model, load_options, accept_descriptor_files));
-    if (second.valid ())
-      described.push_back (second.get ());
-  }
+  std::vector<DescribedFile> described (paths.size ());
+  forEachItem (static_cast<long> (paths.size ()), describingWorkers (), [&] (long i) {
+    described[static_cast<std::size_t> (i)] = describeFile (paths[static_cast<std::size_t> (i)], model, load_options,
+                                                            accept_descriptor_files);
+  });
   return described;
 }
 

@@ -99,9 +99,15 @@ DescribedFile
 describeFile (const std::string& path, const LazyModel& model, const ShapeLoadOptions& load_options,
               bool accept_descriptor_files = true);
 
-/** describeFile() of every path of \a paths, two at a time (each description waits on its own
- * steps part of the time, so two side by side keep both cores busier), in the order given. The
- * model is loaded once first, and only when a path is a shape file. */
+/** Shapes described side by side: each description runs about two threads (its input stages)
+ * and waits on its single-threaded network part of the time, so two at a time keep two cores
+ * busy; one per two cores on larger machines. */
+int
+describingWorkers ();
+
+/** describeFile() of every path of \a paths, describingWorkers() at a time, each worker taking
+ * the next path when it is done; the results in the order given. The model is loaded once
+ * (beside the first shapes), and only when a path is a shape file. */
 std::vector<DescribedFile>
 describeFiles (const std::vector<std::string>& paths, const LazyModel& model, const ShapeLoadOptions& load_options,
                bool accept_descriptor_files = true);

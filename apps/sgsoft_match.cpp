@@ -12,6 +12,7 @@
 //   --pairs   a file of "SRC TGT OUT.map" lines: every pair matched, every shape described once
 #include "app_support.h"
 #include "cli.h"
+#include "parallel_items.h"
 
 #include <pcl_sgsoft/atomic_file.h>
 #include <pcl_sgsoft/eval/evaluation.h>
@@ -28,6 +29,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <mutex>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -156,14 +158,17 @@ matchPairs (const std::string& pairs_path, const sgsoft_apps::LazyModel& model, 
     described.emplace (paths[i], std::move (files[i]));
   const auto described_at = std::chrono::steady_clock::now ();
   const auto shape = [&] (const std::string& path) -> const sgsoft_apps::DescribedFile& { return described.at (path); };
-  for (std::size_t k = 0; k < pairs.size (); ++k)
-  {
-    const auto& [source, target, map_path] = pairs[k];
+  // Two pairs at a time: a pair's matching is parallel only in its searches, and two keep both
+  // cores busy through the serial steps between them. Lines appear as pairs finish.
+  std::mutex printing;
+  sgsoft_apps::forEachItem (static_cast<long> (pairs.size ()), 2, [&] (long k) {
+    const auto& [source, target, map_path] = pairs[static_cast<std::size_t> (k)];
     const auto m = sgsoft_apps::matchDescribed (shape (source), shape (target), model, sgsoft_apps::mapOptions (flags),
                                                 sgsoft_apps::Directions::Forward);
     writeMap (map_path, sgsoft_apps::mapInFileNumbering (m));
+    const std::lock_guard<std::mutex> lock (printing);
     std::cout << "pair " << k + 1 << "/" << pairs.size () << ": " << source << " -> " << target << ": " << map_path << "\n";
-  }
+  });
   const auto end = std::chrono::steady_clock::now ();
   const double seconds = std::chrono::duration<double> (end - start).count ();
   std::cout << pairs.size () << " pairs, " << described.size () << " shapes described, " << seconds << " s ("

@@ -42,6 +42,12 @@ sgemm ()
 } // namespace
 
 void
+openBlas ()
+{
+  (void) sgemm ();
+}
+
+void
 productWithTransposed (const float* a, int rows, const float* b, int cols, int depth, float* out)
 {
   if (rows == 0 || cols == 0)

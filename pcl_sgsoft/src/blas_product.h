@@ -13,5 +13,10 @@ namespace sgsoft {
 void
 productWithTransposed (const float* a, int rows, const float* b, int cols, int depth, float* out);
 
+/** Opens the BLAS now rather than at the first product (about 5 ms): for a caller that knows
+ * products will follow and has time to spare, such as a model loaded beside a shape file. */
+void
+openBlas ();
+
 } // namespace sgsoft
 } // namespace pcl

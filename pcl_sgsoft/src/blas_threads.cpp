@@ -63,18 +63,7 @@ ScopedSearchThreads::~ScopedSearchThreads ()
 
 namespace {
 std::atomic<int> thread_cap{0};
-thread_local bool serial_loops = false;
 } // namespace
-
-ScopedSerialLoops::ScopedSerialLoops (bool serial) : previous_ (serial_loops)
-{
-  serial_loops = previous_ || serial;
-}
-
-ScopedSerialLoops::~ScopedSerialLoops ()
-{
-  serial_loops = previous_;
-}
 
 int
 availableCores ()
@@ -106,7 +95,7 @@ keepEigenOnOneThread ()
 int
 threadLimit ()
 {
-  return serial_loops ? 1 : availableCores ();
+  return availableCores ();
 }
 
 } // namespace sgsoft

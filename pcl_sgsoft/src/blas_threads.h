@@ -36,21 +36,6 @@ private:
   int eigen_threads_;
 };
 
-/** For the calling thread's lifetime of this object: parallelChunks() started from this thread
- * runs on it alone (threadLimit() answers 1 here), restored after. For a stage that already
- * shares the cores with stages beside it. */
-class ScopedSerialLoops
-{
-public:
-  explicit ScopedSerialLoops (bool serial = true);
-  ~ScopedSerialLoops ();
-  ScopedSerialLoops (const ScopedSerialLoops&) = delete;
-  ScopedSerialLoops& operator= (const ScopedSerialLoops&) = delete;
-
-private:
-  bool previous_;
-};
-
 /** The cores this process may run on. */
 int
 availableCores ();

@@ -6,7 +6,10 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "local_frame_work.h"
 #include "../parallel_for.h"
+
+#include <atomic>
 
 #include <algorithm>
 #include <numeric>
@@ -221,35 +224,32 @@ frameMoments (const OffsetMoments& s, double radius, const Eigen::Vector3d& n, f
 
 } // namespace
 
-DescriptorMatrix
-localFrameDescriptors (const Surface& surface, const LocalFrameOptions& options)
+struct LocalFrameWork::Impl
 {
-  const int n = surface.numVertices ();
-  auto cloud = toPointCloud (surface);
-  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
-  tree.setInputCloud (cloud);
-  const RowMatrix3 normals = surface.isPointCloud () ? cloudNormals (surface, tree, *cloud) : vertexNormals (surface);
-  const double scale = surfaceScale (surface);
-  // Each neighbour stands for its share of the surface, so the moments approximate surface
-  // integrals and do not depend on how densely (or unevenly) the surface is sampled.
-  const Eigen::VectorXd share =
-      surface.isPointCloud () || !options.area_weighted ? Eigen::VectorXd::Ones (n) : vertexAreas (surface);
+  Impl (const Surface& s, const LocalFrameOptions& options)
+    : surface (s), cloud (toPointCloud (s)), radii (static_cast<int> (options.radii.size ())),
+      out (DescriptorMatrix::Zero (s.numVertices (), localFrameDescriptorSize (options)))
+  {
+    const int n = s.numVertices ();
+    tree.setInputCloud (cloud);
+    normals = s.isPointCloud () ? cloudNormals (s, tree, *cloud) : vertexNormals (s);
+    const double scale = surfaceScale (s);
+    // Each neighbour stands for its share of the surface, so the moments approximate surface
+    // integrals and do not depend on how densely (or unevenly) the surface is sampled.
+    share = s.isPointCloud () || !options.area_weighted ? Eigen::VectorXd::Ones (n) : vertexAreas (s);
+    // Radii from the smallest: each neighbour is summed into the shell of the smallest radius that
+    // holds it, and a radius's sums are those of its shell and every smaller one.
+    by_size.resize (static_cast<std::size_t> (radii));
+    std::iota (by_size.begin (), by_size.end (), 0);
+    std::sort (by_size.begin (), by_size.end (), [&] (int a, int b) { return options.radii[a] < options.radii[b]; });
+    for (int r : by_size)
+      squared_radius.push_back (options.radii[r] * scale * options.radii[r] * scale);
+    tree.setSortedResults (false);
+  }
 
-  DescriptorMatrix out (n, localFrameDescriptorSize (options));
-  out.setZero ();
-  // Radii from the smallest: each neighbour is summed into the shell of the smallest radius that
-  // holds it, and a radius's sums are those of its shell and every smaller one.
-  const int radii = static_cast<int> (options.radii.size ());
-  std::vector<int> by_size (static_cast<std::size_t> (radii));
-  std::iota (by_size.begin (), by_size.end (), 0);
-  std::sort (by_size.begin (), by_size.end (), [&] (int a, int b) { return options.radii[a] < options.radii[b]; });
-  std::vector<double> squared_radius;
-  for (int r : by_size)
-    squared_radius.push_back (options.radii[r] * scale * options.radii[r] * scale);
-  if (radii == 0)
-    return out;
-  tree.setSortedResults (false);
-  parallelChunks (n, [&] (long begin, long end) {
+  void
+  vertices (long begin, long end)
+  {
     pcl::Indices idx;
     std::vector<float> sq;
     std::vector<OffsetMoments> shells (static_cast<std::size_t> (radii));
@@ -284,8 +284,51 @@ localFrameDescriptors (const Surface& surface, const LocalFrameOptions& options)
                       out.row (i).data () + kLocalFrameValuesPerRadius * r);
       }
     }
-  }, 256);
-  return out;
+  }
+
+  static constexpr long kBlock = 256;
+  const Surface& surface;
+  pcl::PointCloud<pcl::PointXYZ>::Ptr cloud;
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+  RowMatrix3 normals;
+  Eigen::VectorXd share;
+  int radii;
+  std::vector<int> by_size;
+  std::vector<double> squared_radius;
+  DescriptorMatrix out;
+  std::atomic<long> next_block{0};
+};
+
+LocalFrameWork::LocalFrameWork (const Surface& surface, const LocalFrameOptions& options)
+  : impl_ (std::make_unique<Impl> (surface, options))
+{
+}
+
+LocalFrameWork::~LocalFrameWork () = default;
+
+void
+LocalFrameWork::work ()
+{
+  if (impl_->radii == 0)
+    return;
+  const long n = impl_->surface.numVertices ();
+  for (long b = impl_->next_block++; b * Impl::kBlock < n; b = impl_->next_block++)
+    impl_->vertices (b * Impl::kBlock, std::min (n, (b + 1) * Impl::kBlock));
+}
+
+DescriptorMatrix
+LocalFrameWork::take ()
+{
+  return std::move (impl_->out);
+}
+
+DescriptorMatrix
+localFrameDescriptors (const Surface& surface, const LocalFrameOptions& options)
+{
+  LocalFrameWork work (surface, options);
+  const long blocks = (surface.numVertices () + 255) / 256;
+  parallelChunks (blocks, [&] (long, long) { work.work (); }, 1); // each thread takes blocks until none is left
+  return work.take ();
 }
 
 } // namespace sgsoft

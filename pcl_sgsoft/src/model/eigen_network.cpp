@@ -1,5 +1,7 @@
 #include "eigen_network.h"
 
+#include "../blas_product.h"
+
 #include <pcl_sgsoft/geodesics/centre_directions.h>
 
 #include <unsupported/Eigen/SpecialFunctions>
@@ -62,7 +64,12 @@ concatColumns (const Matrix& a, const Matrix& b)
 Matrix
 EigenNetwork::Linear::operator() (const Matrix& x) const
 {
-  Matrix y = x * weight.transpose ();
+  // Through the system's BLAS (OpenBLAS's AVX kernels): Eigen's own float product, built for
+  // any x86-64, was three fifths of the forward pass. Row-major x times row-major W^T.
+  Matrix y (x.rows (), weight.rows ());
+  if (y.size () > 0)
+    productWithTransposed (x.data (), static_cast<int> (x.rows ()), weight.data (), static_cast<int> (weight.rows ()),
+                           static_cast<int> (x.cols ()), y.data ());
   y.rowwise () += bias;
   return y;
 }
@@ -152,6 +159,7 @@ EigenNetwork::EigenNetwork (const ModelConfig& config, const std::vector<NamedTe
   }
   if (vertex_in_.weight.cols () != in || head2_.weight.rows () != config.descriptor_dim)
     throw std::invalid_argument ("the network's tensors do not fit its configuration");
+  openBlas (); // every forward pass multiplies through it; opened here, while the model loads
 }
 
 Matrix

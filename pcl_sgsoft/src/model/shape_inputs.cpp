@@ -4,7 +4,7 @@
 #include <pcl_sgsoft/atomic_file.h>
 
 #include "../binary_io.h"
-#include "../blas_threads.h"
+#include "../descriptors/local_frame_work.h"
 #include <pcl_sgsoft/threads.h>
 #include <pcl_sgsoft/mesh/surface_properties.h>
 #include <pcl_sgsoft/mesh/surface_validation.h>
@@ -13,6 +13,7 @@
 #include <chrono>
 #include <exception>
 #include <future>
+#include <memory>
 #include <cmath>
 #include <fstream>
 #include <algorithm>
@@ -93,10 +94,15 @@ inputsOfReferencedVertices (const Surface& surface, const ShapeInputOptions& o, 
   const int n = unit.numVertices ();
   ShapeInputs in;
 
-  // The geodesic, spectral and local stages are independent: they run side by side. The spectral
-  // one is the longest. On fewer than three cores the local frames follow the geodesics on one
-  // thread, beside the spectral stage on the other: three stages on two cores slowed each other
-  // (a 5k shape's inputs took 0.16 s of wall time that way, against 0.11 s for two).
+  // The geodesic, spectral and local stages are independent: they run side by side. On fewer
+  // than three cores the spectral stage has one thread and the geodesics the other, and the local
+  // frames are shared by both as each finishes its own stage: three stages on two cores slowed
+  // each other (a 5k shape's inputs took 0.16 s of wall time that way, 0.14 s with the local
+  // frames after the geodesics, and the spectral stage idle for the last 0.05 s of it).
+  const bool local_beside = threadLimit () >= 3;
+  std::unique_ptr<LocalFrameWork> shared_local;
+  if (!local_beside)
+    shared_local = std::make_unique<LocalFrameWork> (unit, o.local);
   DescriptorMatrix hks, wks, local;
   Eigenpairs eig;
   auto spectral = std::async (std::launch::async, [&] {
@@ -105,21 +111,20 @@ inputsOfReferencedVertices (const Surface& surface, const ShapeInputOptions& o, 
     hks = heatKernelSignature (eig, o.spectral).array ().max (1e-12f).log ().matrix ();
     wks = waveKernelSignature (eig, o.spectral).array ().max (1e-12f).log ().matrix ();
     t.spectral = secondsSince (start);
+    if (shared_local)
+      shared_local->work ();
   });
-  const auto localStage = [&] {
-    const auto start = std::chrono::steady_clock::now ();
-    local = localFrameDescriptors (unit, o.local);
-    t.local = secondsSince (start);
-  };
-  const bool local_beside = threadLimit () >= 3;
   std::future<void> local_frames;
   if (local_beside)
-    local_frames = std::async (std::launch::async, localStage);
+    local_frames = std::async (std::launch::async, [&] {
+      const auto start = std::chrono::steady_clock::now ();
+      local = localFrameDescriptors (unit, o.local);
+      t.local = secondsSince (start);
+    });
 
   std::exception_ptr failed;
   try
   {
-    const ScopedSerialLoops one_thread_here (!local_beside);
     const auto start = std::chrono::steady_clock::now ();
     const auto solver = makeGeodesicSolver (unit);
     const int g = std::min (o.centres, n);
@@ -138,8 +143,12 @@ inputsOfReferencedVertices (const Surface& surface, const ShapeInputOptions& o, 
         in.centre_distances (a, b) = a == b ? 0.0f : std::max (0.0f, 0.5f * (fps.distances (a, in.centres[b]) +
                                                                             fps.distances (b, in.centres[a])));
     t.geodesics = secondsSince (start);
-    if (!local_beside)
-      localStage ();
+    if (shared_local)
+    {
+      const auto local_start = std::chrono::steady_clock::now ();
+      shared_local->work ();
+      t.local = secondsSince (local_start); // this thread's part
+    }
   }
   catch (...)
   {
@@ -154,6 +163,8 @@ inputsOfReferencedVertices (const Surface& surface, const ShapeInputOptions& o, 
   spectral.get ();
   if (local_frames.valid ())
     local_frames.get ();
+  if (shared_local)
+    local = shared_local->take ();
 
   in.features.resize (n, hks.cols () + wks.cols () + local.cols ());
   in.features << hks, wks, local;

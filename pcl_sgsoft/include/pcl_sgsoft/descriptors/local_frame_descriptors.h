@@ -40,7 +40,9 @@ constexpr int kLocalFrameOddMoments[4] = {6, 7, 8, 11};
 
 /** \brief Consistently oriented normals of a bare point cloud: PCA normals of 16-point
  * neighbourhoods, orientation carried over a minimum spanning tree of the neighbour graph
- * (weights 1 - |n_i . n_j|) from the point farthest from the centroid, which faces outward. */
+ * (weights 1 - |n_i . n_j|); each connected piece then takes the sign for which the sum of
+ * n . (p - centroid) is positive (outward on a closed surface, towards the sensor on a
+ * one-sided scan of a body). */
 Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>
 pointCloudNormals (const Surface& cloud);
 
