@@ -142,6 +142,9 @@ saveDescriptorFile (const std::string& path, const DescriptorFile& d)
     throw std::invalid_argument (path + ": descriptors, vertex numbering and basis disagree in size");
   const std::string header = headerOf (d);
   std::string bytes (kMagic, 8);
+  // One buffer of the file's size: grown by appends it was copied over and over.
+  bytes.reserve (8 + 8 + header.size () + 4 * static_cast<std::size_t> (d.descriptors.size ()) + 4 * n + 8 * k +
+                 8 * static_cast<std::size_t> (d.basis.vectors.size ()) + (k > 0 ? 8 * n : 0) + 8);
   const std::uint64_t header_size = header.size ();
   put (bytes, &header_size, 1);
   bytes += header;
