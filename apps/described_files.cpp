@@ -205,16 +205,31 @@ describeFiles (const std::vector<std::string>& paths, const LazyModel& model, co
 DescriptorFile
 toDescriptorFile (const DescribedFile& d, const LazyModel& model, bool with_basis)
 {
+  DescribedFile copy;
+  copy.path = d.path;
+  copy.from_descriptor_file = d.from_descriptor_file;
+  copy.model_identity = d.model_identity;
+  copy.file_vertices = d.file_vertices;
+  copy.file_index = d.file_index;
+  copy.shape.descriptors = d.shape.descriptors;
+  if (with_basis)
+    copy.shape.basis = d.shape.basis;
+  return toDescriptorFile (std::move (copy), model, with_basis);
+}
+
+DescriptorFile
+toDescriptorFile (DescribedFile&& d, const LazyModel& model, bool with_basis)
+{
   DescriptorFile f;
   f.model = d.model_identity;
   f.model_file = std::filesystem::path (model.path ()).filename ().string ();
   f.shape = d.path;
   f.shape_hash = d.from_descriptor_file ? 0 : fileHash (d.path);
   f.file_vertices = d.file_vertices;
-  f.descriptors = d.shape.descriptors;
-  f.original_index = d.file_index;
+  f.descriptors = std::move (d.shape.descriptors);
+  f.original_index = std::move (d.file_index);
   if (with_basis)
-    f.basis = d.shape.basis;
+    f.basis = std::move (d.shape.basis);
   return f;
 }
 

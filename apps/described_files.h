@@ -116,6 +116,11 @@ describeFiles (const std::vector<std::string>& paths, const LazyModel& model, co
 pcl::sgsoft::DescriptorFile
 toDescriptorFile (const DescribedFile& d, const LazyModel& model, bool with_basis = true);
 
+/** The same, taking \a d's descriptors, numbering and basis instead of copying them (megabytes
+ * of first-touched memory for a 5k shape). */
+pcl::sgsoft::DescriptorFile
+toDescriptorFile (DescribedFile&& d, const LazyModel& model, bool with_basis = true);
+
 /** Refuses to match descriptors of different models: \a a and \a b against each other and, when
  * a model was named or a shape file was described, against that model. */
 void

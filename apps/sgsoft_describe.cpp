@@ -35,16 +35,18 @@ main (int argc, char** argv)
     if (!isDescriptorFile (out_path))
       throw std::runtime_error (out_path + ": descriptor files end in " + std::string (kDescriptorFileExtension));
     const sgsoft_apps::LazyModel model (model_path);
-    const auto described = sgsoft_apps::describeFile (shape_path, model, sgsoft_apps::loadOptions (load_flags), false);
+    auto described = sgsoft_apps::describeFile (shape_path, model, sgsoft_apps::loadOptions (load_flags), false);
     for (const auto& note : described.notes)
       std::cout << "note: " << note << "\n";
-    saveDescriptorFile (out_path, sgsoft_apps::toDescriptorFile (described, model, !no_basis));
-    std::cout << "descriptors: " << out_path << " (" << described.rows () << " vertices, "
-              << described.shape.descriptors.cols () << " dimensions, model " << described.model_identity << ", "
-              << described.seconds_load + described.seconds_describe << " s)\n";
+    const int rows = described.rows ();
+    const double seconds = described.seconds_load + described.seconds_describe;
+    const DescriptorFile file = sgsoft_apps::toDescriptorFile (std::move (described), model, !no_basis);
+    saveDescriptorFile (out_path, file);
+    std::cout << "descriptors: " << out_path << " (" << rows << " vertices, " << file.descriptors.cols ()
+              << " dimensions, model " << file.model << ", " << seconds << " s)\n";
     if (!pcd_path.empty ())
     {
-      saveSignaturePcd (pcd_path, described.shape.descriptors);
+      saveSignaturePcd (pcd_path, file.descriptors);
       std::cout << "pcd: " << pcd_path << "\n";
     }
   });

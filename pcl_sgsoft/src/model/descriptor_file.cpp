@@ -21,14 +21,6 @@ constexpr int kVersion = 1;
 
 template <typename T>
 void
-put (std::string& out, const T* data, std::size_t count)
-{
-  if (count > 0)
-    out.append (reinterpret_cast<const char*> (data), count * sizeof (T));
-}
-
-template <typename T>
-void
 take (const std::string& in, std::size_t& at, T* data, std::size_t count)
 {
   if (count > 0) // data may be null for an empty part
@@ -141,24 +133,30 @@ saveDescriptorFile (const std::string& path, const DescriptorFile& d)
                  static_cast<std::size_t> (d.basis.mass.size ()) != n)))
     throw std::invalid_argument (path + ": descriptors, vertex numbering and basis disagree in size");
   const std::string header = headerOf (d);
-  std::string bytes (kMagic, 8);
-  // One buffer of the file's size: grown by appends it was copied over and over.
-  bytes.reserve (8 + 8 + header.size () + 4 * static_cast<std::size_t> (d.descriptors.size ()) + 4 * n + 8 * k +
-                 8 * static_cast<std::size_t> (d.basis.vectors.size ()) + (k > 0 ? 8 * n : 0) + 8);
   const std::uint64_t header_size = header.size ();
-  put (bytes, &header_size, 1);
-  bytes += header;
-  const DescriptorMatrix rows = d.descriptors; // row-major already (DescriptorMatrix)
-  put (bytes, rows.data (), static_cast<std::size_t> (rows.size ()));
-  put (bytes, d.original_index.data (), n);
-  put (bytes, d.basis.values.data (), static_cast<std::size_t> (d.basis.values.size ()));
-  put (bytes, d.basis.vectors.data (), static_cast<std::size_t> (d.basis.vectors.size ()));
-  if (d.basis.values.size () > 0)
-    put (bytes, d.basis.mass.data (), static_cast<std::size_t> (d.basis.mass.size ()));
-  const std::uint64_t checksum = fnv1a (bytes);
-  put (bytes, &checksum, 1);
-  writeFileAtomically (path, [&] (std::ostream& out) { out.write (bytes.data (), static_cast<std::streamsize> (bytes.size ())); },
-                       true);
+  // Written part by part, the checksum carried along: no copy of the (megabytes of) data.
+  writeFileAtomically (
+      path,
+      [&] (std::ostream& out) {
+        std::uint64_t checksum = fnv1a ("");
+        const auto part = [&] (const auto* data, std::size_t count) {
+          const auto* bytes = reinterpret_cast<const char*> (data);
+          const std::size_t size = count * sizeof (*data);
+          checksum = fnv1a (bytes, size, checksum);
+          out.write (bytes, static_cast<std::streamsize> (size));
+        };
+        part (kMagic, 8);
+        part (&header_size, 1);
+        part (header.data (), header.size ());
+        part (d.descriptors.data (), static_cast<std::size_t> (d.descriptors.size ())); // row-major (DescriptorMatrix)
+        part (d.original_index.data (), n);
+        part (d.basis.values.data (), static_cast<std::size_t> (d.basis.values.size ()));
+        part (d.basis.vectors.data (), static_cast<std::size_t> (d.basis.vectors.size ()));
+        if (k > 0)
+          part (d.basis.mass.data (), static_cast<std::size_t> (d.basis.mass.size ()));
+        out.write (reinterpret_cast<const char*> (&checksum), sizeof checksum);
+      },
+      true);
 }
 
 DescriptorFile
