@@ -60,12 +60,14 @@ namingTheFile (const DescribedFile& d, const Step& step)
 
 /** Network inputs and descriptors of \a surface, into \a shape (with its basis). */
 void
-describeSurface (DescribedFile& d, const Surface& surface, DescribedShape& shape, const SGSoftModel& model)
+describeSurface (DescribedFile& d, const Surface& surface, DescribedShape& shape, const LazyModel& model)
 {
-  namingTheFile (d, [&] {
-    d.inputs = computeShapeInputs (surface, model.config ().inputs);
-    shape.descriptors = model.describe (d.inputs);
-  });
+  // The inputs need only the configuration: the tensors may still be loading meanwhile. The
+  // model's own errors name the model file, outside namingTheFile.
+  const auto& options = model.config ().inputs;
+  namingTheFile (d, [&] { d.inputs = computeShapeInputs (surface, options); });
+  const auto& network = model.get ();
+  namingTheFile (d, [&] { shape.descriptors = network.describe (d.inputs); });
   shape.basis = std::move (d.inputs.eigenpairs);
   shape.surface = &surface;
   d.inputs.eigenpairs = Eigenpairs ();
@@ -73,7 +75,7 @@ describeSurface (DescribedFile& d, const Surface& surface, DescribedShape& shape
 
 /** A shape above the working resolution: the proxy is described, and its descriptors lifted. */
 void
-describeThroughProxy (DescribedFile& d, const SGSoftModel& model, const WorkingResolutionOptions& working)
+describeThroughProxy (DescribedFile& d, const LazyModel& model, const WorkingResolutionOptions& working)
 {
   auto t = std::chrono::steady_clock::now ();
   namingTheFile (d, [&] {
@@ -92,7 +94,7 @@ describeThroughProxy (DescribedFile& d, const SGSoftModel& model, const WorkingR
 
 LazyModel::LazyModel (std::string path) : path_ (std::move (path)) {}
 
-LazyModel::LazyModel (SGSoftModel::ConstPtr model) : model_ (std::move (model)) {}
+LazyModel::LazyModel (SGSoftModel::ConstPtr model) : given_ (true), model_ (std::move (model)) {}
 
 void
 LazyModel::load () const
@@ -108,6 +110,25 @@ LazyModel::get () const
   // A load that throws leaves the flag unset: the next caller tries again and reports the error.
   std::call_once (loaded_, [this] { load (); });
   return *model_;
+}
+
+const ModelConfig&
+LazyModel::config () const
+{
+  std::call_once (config_read_, [this] {
+    if (given_)
+      config_ = model_->config ();
+    else
+      try
+      {
+        config_ = SGSoftModel::readConfig (path ());
+      }
+      catch (const ModelError&)
+      {
+        config_ = get ().config (); // throws the whole file's error, as any other use of the model would
+      }
+  });
+  return config_;
 }
 
 const std::string&
@@ -177,11 +198,11 @@ describeFile (const std::string& path, const LazyModel& model, const ShapeLoadOp
   t = std::chrono::steady_clock::now ();
   if (needsWorkingProxy (*d.surface, load_options.working))
   {
-    describeThroughProxy (d, model.get (), load_options.working);
+    describeThroughProxy (d, model, load_options.working);
     d.shape.surface = d.surface.get ();
   }
   else
-    describeSurface (d, *d.surface, d.shape, model.get ());
+    describeSurface (d, *d.surface, d.shape, model);
   d.model_identity = model.identity ();
   d.seconds_describe = since (t);
   return d;

@@ -29,6 +29,11 @@ public:
   const pcl::sgsoft::SGSoftModel&
   get () const;
 
+  /** The model's configuration, read from the model file's header alone when the model has not
+   * loaded yet: a shape's inputs can be computed while the tensors are still loading. */
+  const pcl::sgsoft::ModelConfig&
+  config () const;
+
   /** SGSoftModel::identity() of the model, computed once (it hashes every tensor). */
   const std::string&
   identity () const;
@@ -52,6 +57,9 @@ private:
   load () const;
 
   std::string path_;
+  bool given_ = false; // constructed from a loaded model
+  mutable std::once_flag config_read_;
+  mutable pcl::sgsoft::ModelConfig config_;
   mutable std::once_flag loaded_;
   mutable pcl::sgsoft::SGSoftModel::ConstPtr model_;
   mutable std::string identity_;

@@ -83,6 +83,33 @@ TEST (SGSoftModel, SavedModelReloadsBitIdentically)
   EXPECT_EQ (model.describe (inputs), back->describe (inputs));
 }
 
+TEST (SGSoftModel, TheHeaderAloneGivesTheConfiguration)
+{
+  const std::string dir = sgsoft_test::freshDirectory ("model_header");
+  ModelConfig config = smallConfig ();
+  config.inputs.centres = 48; // not the default: the header must carry it
+  SGSoftModel (config, 2).save (dir + "/m.sgsoft");
+  EXPECT_EQ (modelConfigToJson (SGSoftModel::readConfig (dir + "/m.sgsoft")),
+             modelConfigToJson (SGSoftModel::load (dir + "/m.sgsoft")->config ()));
+  // Tensors past a readable header are not read: only load() finds them cut.
+  const auto size = std::filesystem::file_size (dir + "/m.sgsoft");
+  std::filesystem::copy_file (dir + "/m.sgsoft", dir + "/cut.sgsoft");
+  std::filesystem::resize_file (dir + "/cut.sgsoft", size - 64);
+  EXPECT_EQ (SGSoftModel::readConfig (dir + "/cut.sgsoft").inputs.centres, 48);
+  EXPECT_NE (errorOf (dir + "/cut.sgsoft").find ("truncated or corrupt"), std::string::npos);
+  // A header that is not there is refused with the file's name.
+  sgsoft_test::writeText (dir + "/text.sgsoft", "not a model");
+  try
+  {
+    SGSoftModel::readConfig (dir + "/text.sgsoft");
+    ADD_FAILURE () << "a text file was read as a model header";
+  }
+  catch (const ModelError& e)
+  {
+    EXPECT_NE (std::string (e.what ()).find ("text.sgsoft: not a pcl_sgsoft model"), std::string::npos) << e.what ();
+  }
+}
+
 TEST (SGSoftModel, AveragedModelsAreTheParameterMean)
 {
   const auto a = std::make_shared<SGSoftModel> (smallConfig (), 1), b = std::make_shared<SGSoftModel> (smallConfig (), 2);

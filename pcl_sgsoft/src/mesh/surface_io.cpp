@@ -145,14 +145,16 @@ readOff (const std::string& path, std::size_t max_vertices)
     if (!nextDataLine (in, line))
       throw SurfaceError (path + ": file ends after " + std::to_string (f) + " of " + std::to_string (nf) +
                           " faces");
-    std::istringstream ls (line);
-    long n = 0;
-    ls >> n;
+    // strtol rather than a string stream per line: a stream's construction was most of reading faces.
+    const char* text = line.c_str ();
+    char* end = nullptr;
+    const long n = std::strtol (text, &end, 10);
     auto& poly = polygons[static_cast<std::size_t> (f)];
     for (long k = 0; k < n; ++k)
     {
-      long v;
-      if (!(ls >> v))
+      text = end;
+      const long v = std::strtol (text, &end, 10);
+      if (end == text)
         throw SurfaceError (path + ": face " + std::to_string (f) + " lists fewer than " + std::to_string (n) +
                             " vertices");
       poly.push_back (v);

@@ -6,10 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <map>
 #include <numeric>
-#include <set>
-#include <unordered_map>
 
 namespace pcl {
 namespace sgsoft {
@@ -58,18 +55,18 @@ connectedComponents (const Surface& surface, int* count)
       if (a != b)
         parent[a] = b;
     }
-  std::vector<int> label (static_cast<std::size_t> (n));
-  std::unordered_map<int, int> ids;
+  // Components numbered in the order of their first vertex.
+  std::vector<int> label (static_cast<std::size_t> (n)), id_of_root (static_cast<std::size_t> (n), -1);
+  int ids = 0;
   for (int i = 0; i < n; ++i)
   {
-    const int r = find (i);
-    auto it = ids.find (r);
-    if (it == ids.end ())
-      it = ids.emplace (r, static_cast<int> (ids.size ())).first;
-    label[static_cast<std::size_t> (i)] = it->second;
+    int& id = id_of_root[static_cast<std::size_t> (find (i))];
+    if (id < 0)
+      id = ids++;
+    label[static_cast<std::size_t> (i)] = id;
   }
   if (count)
-    *count = static_cast<int> (ids.size ());
+    *count = ids;
   return label;
 }
 
@@ -146,19 +143,23 @@ dropDegenerateFaces (Surface& s, const ValidationOptions& options, ValidationRep
 int
 dropDuplicateFaces (Surface& s, const ValidationOptions& options, ValidationReport& report)
 {
-  std::set<std::array<int, 3>> seen;
-  std::vector<bool> keep (static_cast<std::size_t> (s.numFaces ()), true);
-  int duplicates = 0;
+  // Sorted by corners, then by face: the first face of each run of equal corners is kept.
+  std::vector<std::pair<std::array<int, 3>, int>> corners (static_cast<std::size_t> (s.numFaces ()));
   for (int f = 0; f < s.numFaces (); ++f)
   {
     std::array<int, 3> t{s.faces (f, 0), s.faces (f, 1), s.faces (f, 2)};
     std::sort (t.begin (), t.end ());
-    if (!seen.insert (t).second)
+    corners[static_cast<std::size_t> (f)] = {t, f};
+  }
+  std::sort (corners.begin (), corners.end ());
+  std::vector<bool> keep (static_cast<std::size_t> (s.numFaces ()), true);
+  int duplicates = 0;
+  for (std::size_t i = 1; i < corners.size (); ++i)
+    if (corners[i].first == corners[i - 1].first)
     {
-      keep[static_cast<std::size_t> (f)] = false;
+      keep[static_cast<std::size_t> (corners[i].second)] = false;
       ++duplicates;
     }
-  }
   if (duplicates > 0)
   {
     if (!options.drop_duplicate_faces)
@@ -175,24 +176,31 @@ dropDuplicateFaces (Surface& s, const ValidationOptions& options, ValidationRepo
 void
 dropNonManifoldFaces (Surface& s, const ValidationOptions& options, ValidationReport& report)
 {
-  std::unordered_map<std::uint64_t, std::vector<int>> edge_faces;
+  // Every (undirected edge, face) sorted: each edge's faces form one run, in face order.
+  std::vector<std::pair<std::uint64_t, int>> edge_faces;
+  edge_faces.reserve (3 * static_cast<std::size_t> (s.numFaces ()));
   for (int f = 0; f < s.numFaces (); ++f)
     for (int k = 0; k < 3; ++k)
     {
       const int a = s.faces (f, k), b = s.faces (f, (k + 1) % 3);
-      edge_faces[edgeKey (std::min (a, b), std::max (a, b))].push_back (f);
+      edge_faces.emplace_back (edgeKey (std::min (a, b), std::max (a, b)), f);
     }
+  std::sort (edge_faces.begin (), edge_faces.end ());
   std::vector<bool> keep (static_cast<std::size_t> (s.numFaces ()), true);
   int non_manifold = 0;
-  for (const auto& [key, faces] : edge_faces)
+  for (std::size_t run = 0, next = 0; run < edge_faces.size (); run = next)
   {
-    if (faces.size () <= 2)
+    const std::uint64_t key = edge_faces[run].first;
+    for (next = run + 1; next < edge_faces.size () && edge_faces[next].first == key; ++next)
+      ;
+    if (next - run <= 2)
       continue;
     ++non_manifold;
     const int lo = static_cast<int> (key >> 32), hi = static_cast<int> (key & 0xffffffffu);
     bool have_forward = false, have_backward = false;
-    for (int f : faces)
+    for (std::size_t i = run; i < next; ++i)
     {
+      const int f = edge_faces[i].second;
       if (!keep[static_cast<std::size_t> (f)])
         continue;
       bool forward = false;
@@ -220,13 +228,15 @@ dropNonManifoldFaces (Surface& s, const ValidationOptions& options, ValidationRe
 void
 checkOrientation (const Surface& s)
 {
-  std::unordered_map<std::uint64_t, int> directed;
+  std::vector<std::uint64_t> directed;
+  directed.reserve (3 * static_cast<std::size_t> (s.numFaces ()));
   for (int f = 0; f < s.numFaces (); ++f)
     for (int k = 0; k < 3; ++k)
-      ++directed[edgeKey (s.faces (f, k), s.faces (f, (k + 1) % 3))];
-  int misoriented = 0;
-  for (const auto& e : directed)
-    if (e.second > 1)
+      directed.push_back (edgeKey (s.faces (f, k), s.faces (f, (k + 1) % 3)));
+  std::sort (directed.begin (), directed.end ());
+  int misoriented = 0; // directed edges used more than once, each counted once
+  for (std::size_t i = 1; i < directed.size (); ++i)
+    if (directed[i] == directed[i - 1] && (i == 1 || directed[i - 1] != directed[i - 2]))
       ++misoriented;
   if (misoriented > 0)
     throw SurfaceError (where (s) + ": " + std::to_string (misoriented) +

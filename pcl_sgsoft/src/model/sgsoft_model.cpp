@@ -73,6 +73,50 @@ readWholeFile (const std::string& path)
   return bytes;
 }
 
+/** A model file's JSON header, its configuration and metadata. */
+struct ModelHeader
+{
+  nlohmann::json json;
+  ModelConfig config;
+  std::string metadata;
+};
+
+ModelHeader
+parseHeader (const std::string& path, const char* text, std::size_t length)
+{
+  ModelHeader header;
+  std::string config_json;
+  try
+  {
+    header.json = nlohmann::json::parse (text, text + length);
+    if (header.json.value ("format", std::string ()) != kFormatName)
+      throw ModelError (path + ": not a pcl_sgsoft model (format '" + header.json.value ("format", std::string ()) + "')");
+    const int version = header.json.value ("version", -1);
+    if (version != SGSoftModel::kFormatVersion)
+      throw ModelError (path + ": model format version " + std::to_string (version) + ", this library reads version " +
+                        std::to_string (SGSoftModel::kFormatVersion));
+    config_json = header.json.at ("config").get<std::string> ();
+    header.metadata = header.json.at ("metadata").get<std::string> ();
+  }
+  catch (const ModelError&)
+  {
+    throw;
+  }
+  catch (const std::exception&)
+  {
+    throw ModelError (path + ": not a pcl_sgsoft model (missing format, version or configuration)");
+  }
+  try
+  {
+    header.config = modelConfigFromJson (config_json);
+  }
+  catch (const std::exception& e)
+  {
+    throw ModelError (path + ": " + e.what ());
+  }
+  return header;
+}
+
 /** The tensors a file's header lists, checked against the configuration's, with their values. */
 std::vector<NamedTensor>
 readTensors (const std::string& path, const nlohmann::json& listed, const ModelConfig& config, const std::string& bytes,
@@ -228,50 +272,42 @@ SGSoftModel::load (const std::string& path)
   const std::size_t end = bytes.size () - sizeof checksum, header_start = sizeof kMagic + sizeof length;
   if (length > end - header_start)
     throw ModelError (path + ": not a readable model file (header length past the end)");
-  nlohmann::json header;
-  std::string config_json, metadata;
-  try
-  {
-    header = nlohmann::json::parse (bytes.substr (header_start, static_cast<std::size_t> (length)));
-    if (header.value ("format", std::string ()) != kFormatName)
-      throw ModelError (path + ": not a pcl_sgsoft model (format '" + header.value ("format", std::string ()) + "')");
-    const int version = header.value ("version", -1);
-    if (version != kFormatVersion)
-      throw ModelError (path + ": model format version " + std::to_string (version) + ", this library reads version " +
-                        std::to_string (kFormatVersion));
-    config_json = header.at ("config").get<std::string> ();
-    metadata = header.at ("metadata").get<std::string> ();
-  }
-  catch (const ModelError&)
-  {
-    throw;
-  }
-  catch (const std::exception&)
-  {
-    throw ModelError (path + ": not a pcl_sgsoft model (missing format, version or configuration)");
-  }
-  ModelConfig config;
-  try
-  {
-    config = modelConfigFromJson (config_json);
-  }
-  catch (const std::exception& e)
-  {
-    throw ModelError (path + ": " + e.what ());
-  }
-  auto tensors = readTensors (path, header.value ("tensors", nlohmann::json ()), config, bytes,
+  const ModelHeader header = parseHeader (path, bytes.data () + header_start, static_cast<std::size_t> (length));
+  auto tensors = readTensors (path, header.json.value ("tensors", nlohmann::json ()), header.config, bytes,
                               header_start + static_cast<std::size_t> (length), end);
   Ptr model;
   try
   {
-    model.reset (new SGSoftModel (std::make_unique<Impl> (config, std::move (tensors))));
+    model.reset (new SGSoftModel (std::make_unique<Impl> (header.config, std::move (tensors))));
   }
   catch (const std::exception& e)
   {
     throw ModelError (path + ": " + e.what ());
   }
-  model->metadata = metadata;
+  model->metadata = header.metadata;
   return model;
+}
+
+ModelConfig
+SGSoftModel::readConfig (const std::string& path)
+{
+  std::ifstream in (path, std::ios::binary | std::ios::ate);
+  if (!in)
+    throw ModelError (path + ": cannot open model file");
+  const auto size = static_cast<std::uint64_t> (std::max<std::streamoff> (0, in.tellg ()));
+  char fixed[sizeof kMagic + sizeof (std::uint64_t)];
+  constexpr std::uint64_t kChecksum = sizeof (std::uint64_t);
+  in.seekg (0);
+  if (size < sizeof fixed + kChecksum || !in.read (fixed, sizeof fixed) || std::memcmp (fixed, kMagic, sizeof kMagic) != 0)
+    throw ModelError (path + ": not a pcl_sgsoft model (truncated or corrupt)");
+  std::uint64_t length = 0;
+  std::memcpy (&length, fixed + sizeof kMagic, sizeof length);
+  if (length > size - sizeof fixed - kChecksum)
+    throw ModelError (path + ": not a readable model file (header length past the end)");
+  std::string text (static_cast<std::size_t> (length), '\0');
+  if (!in.read (text.data (), static_cast<std::streamsize> (length)))
+    throw ModelError (path + ": cannot read model file");
+  return parseHeader (path, text.data (), text.size ()).config;
 }
 
 std::string

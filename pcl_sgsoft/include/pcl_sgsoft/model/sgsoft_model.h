@@ -45,6 +45,12 @@ public:
   static Ptr
   load (const std::string& path);
 
+  /** \brief The configuration of a model file, read from its header alone (no tensors, no
+   * checksum): what a shape's inputs need, available before the whole model has loaded.
+   * load() checks the whole file. \throws ModelError naming the file and what is wrong. */
+  static ModelConfig
+  readConfig (const std::string& path);
+
   /** \brief Writes the model (configuration, metadata and parameters) to \a path. */
   void
   save (const std::string& path) const;
