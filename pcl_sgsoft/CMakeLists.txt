@@ -87,6 +87,10 @@ target_compile_definitions(pcl_sgsoft PUBLIC EIGEN_HAS_CXX17_OVERALIGN=0)
 target_compile_definitions(pcl_sgsoft PRIVATE SGSOFT_MODELS_DIR="${CMAKE_SOURCE_DIR}/models"
                                               SGSOFT_DEFAULT_MODEL="${SGSOFT_DEFAULT_MODEL}")
 target_compile_options(pcl_sgsoft PRIVATE -Wall -Wextra)
+# Inline functions and template instantiations (Eigen, CGAL, the standard library) stay inside the
+# library: it exports 1,659 symbols instead of 3,295, its own API. (Start-up time did not change
+# measurably: PCL's libraries hold most of what the dynamic loader resolves.)
+set_target_properties(pcl_sgsoft PROPERTIES VISIBILITY_INLINES_HIDDEN ON)
 # Every symbol resolved inside the library or its own dependencies (a missing definition fails here,
 # not in whichever program happens to load a library that defines it).
 target_link_options(pcl_sgsoft PRIVATE -Wl,--no-undefined)
