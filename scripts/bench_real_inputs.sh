@@ -3,7 +3,7 @@
 # memory of sgsoft_match, each beside PCL FPFH matching of the same pair (build/bench/match_fpfh,
 # same loading, radius tuned on the benchmark training split), on
 #   - a 5k FAUST_r pair (tr_reg_080 -> tr_reg_081), and --pairs over 20 pairs of 20 FAUST_r shapes;
-#   - one 5k shape described to a descriptor file (sgsoft_describe);
+#   - one 5k shape described to a descriptor file (sgsoft_describe, five runs: the median);
 #   - a ~100k-vertex pair of generated MakeHuman bodies (sgsoft_synth --remesh 0.004) and the same
 #     two bodies at ~5k vertices (--remesh 0.0168);
 #   - a 1M-point cloud pair of the same bodies (--points 1000000) and the same as 5k-point clouds;
@@ -77,7 +77,13 @@ for i in $(seq 0 19); do
     "$work/pairs_$i.map" >> "$work/pairs.txt"
 done
 mp=$(timed match_pairs $bin/sgsoft_match --pairs "$work/pairs.txt")
-describe=$(timed describe_5k $bin/sgsoft_describe "$faust/tr_reg_080.off" -o "$work/tr_reg_080.sgdesc")
+# A 5k description takes a quarter of a second, where the machine's minute-to-minute noise shows:
+# five runs, their median with the fastest and slowest.
+for r in 1 2 3 4 5; do
+  timed describe_5k_$r $bin/sgsoft_describe "$faust/tr_reg_080.off" -o "$work/tr_reg_080.sgdesc" > /dev/null
+done
+describe=$(cat "$work"/describe_5k_[1-5].time | sort -n | awk '{ s[NR] = $1; m[NR] = $2 }
+  END { printf "median %.2f s (fastest %.2f, slowest %.2f, 5 runs), %.0f MB", s[3], s[1], s[5], m[3] / 1024 }')
 
 fine="$work/fine/human_0000.off $work/fine/human_0001.off"
 m100=$(timed match_100k $bin/sgsoft_match $fine --map "$work/100k.map")
