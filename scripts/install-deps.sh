@@ -20,6 +20,7 @@ packages=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   xvfb xauth
   time                # /usr/bin/time: peak memory in the benchmark scripts
+  jq                  # scripts/run_ablations.sh: configuration variants and its table
   libopenmpi-dev      # VTK 9.1's CMake config needs MPI::MPI_C
   clang libclang-rt-dev libomp-dev # the sanitizer and fuzzing build (scripts/sanitize-test.sh, scripts/fuzz.sh)
 )
