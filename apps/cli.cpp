@@ -1,5 +1,6 @@
 #include "cli.h"
 
+#include <cstdint>
 #include <cstdlib>
 #include <iostream>
 #include <new>
@@ -10,8 +11,6 @@
 #ifdef __linux__
 #include <sys/mman.h>
 #endif
-
-#include <cstdint>
 
 namespace sgsoft_apps {
 namespace {

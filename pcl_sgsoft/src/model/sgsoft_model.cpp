@@ -73,6 +73,23 @@ readWholeFile (const std::string& path)
   return bytes;
 }
 
+/** Magic bytes, header length and checksum: what every model file has besides its header and tensors. */
+constexpr std::size_t kFixedBytes = sizeof kMagic + 2 * sizeof (std::uint64_t);
+
+/** The header length a model file's first bytes (\a start, at least the magic and the length
+ * when \a file_size allows) give, checked against the file's size. */
+std::uint64_t
+headerLength (const std::string& path, const char* start, std::uint64_t file_size)
+{
+  if (file_size < kFixedBytes || std::memcmp (start, kMagic, sizeof kMagic) != 0)
+    throw ModelError (path + ": not a pcl_sgsoft model (truncated or corrupt)");
+  std::uint64_t length = 0;
+  std::memcpy (&length, start + sizeof kMagic, sizeof length);
+  if (length > file_size - kFixedBytes)
+    throw ModelError (path + ": not a readable model file (header length past the end)");
+  return length;
+}
+
 /** A model file's JSON header, its configuration and metadata. */
 struct ModelHeader
 {
@@ -261,17 +278,12 @@ SGSoftModel::load (const std::string& path)
   if (bytes.compare (0, 4, "PK\x03\x04") == 0)
     throw ModelError (path + ": a model in the old LibTorch format (version 1); convert it with "
                              "'sgsoft_train --upgrade-model " + path + " NEW.sgsoft'");
-  constexpr std::size_t kFixed = sizeof kMagic + 2 * sizeof (std::uint64_t);
-  if (bytes.size () < kFixed || bytes.compare (0, sizeof kMagic, kMagic, sizeof kMagic) != 0)
-    throw ModelError (path + ": not a pcl_sgsoft model (truncated or corrupt)");
-  std::uint64_t checksum = 0, length = 0;
+  const std::uint64_t length = headerLength (path, bytes.data (), bytes.size ());
+  std::uint64_t checksum = 0;
   std::memcpy (&checksum, bytes.data () + bytes.size () - sizeof checksum, sizeof checksum);
   if (checksum != fnv1a (bytes.data (), bytes.size () - sizeof checksum))
     throw ModelError (path + ": not a readable model file (truncated or corrupt: checksum mismatch)");
-  std::memcpy (&length, bytes.data () + sizeof kMagic, sizeof length);
   const std::size_t end = bytes.size () - sizeof checksum, header_start = sizeof kMagic + sizeof length;
-  if (length > end - header_start)
-    throw ModelError (path + ": not a readable model file (header length past the end)");
   const ModelHeader header = parseHeader (path, bytes.data () + header_start, static_cast<std::size_t> (length));
   auto tensors = readTensors (path, header.json.value ("tensors", nlohmann::json ()), header.config, bytes,
                               header_start + static_cast<std::size_t> (length), end);
@@ -295,15 +307,11 @@ SGSoftModel::readConfig (const std::string& path)
   if (!in)
     throw ModelError (path + ": cannot open model file");
   const auto size = static_cast<std::uint64_t> (std::max<std::streamoff> (0, in.tellg ()));
-  char fixed[sizeof kMagic + sizeof (std::uint64_t)];
-  constexpr std::uint64_t kChecksum = sizeof (std::uint64_t);
+  char start[sizeof kMagic + sizeof (std::uint64_t)] = {};
   in.seekg (0);
-  if (size < sizeof fixed + kChecksum || !in.read (fixed, sizeof fixed) || std::memcmp (fixed, kMagic, sizeof kMagic) != 0)
-    throw ModelError (path + ": not a pcl_sgsoft model (truncated or corrupt)");
-  std::uint64_t length = 0;
-  std::memcpy (&length, fixed + sizeof kMagic, sizeof length);
-  if (length > size - sizeof fixed - kChecksum)
-    throw ModelError (path + ": not a readable model file (header length past the end)");
+  if (size >= kFixedBytes && !in.read (start, sizeof start))
+    throw ModelError (path + ": cannot read model file");
+  const std::uint64_t length = headerLength (path, start, size);
   std::string text (static_cast<std::size_t> (length), '\0');
   if (!in.read (text.data (), static_cast<std::streamsize> (length)))
     throw ModelError (path + ": cannot read model file");
