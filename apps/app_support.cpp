@@ -97,6 +97,14 @@ matchDescribed (const DescribedFile& source, const DescribedFile& target, const 
   m.source_file_vertices = source.file_vertices;
   m.notes = source.notes;
   m.notes.insert (m.notes.end (), target.notes.begin (), target.notes.end ());
+  for (const DescribedFile* d : {&source, &target})
+  {
+    const auto held = matchingLevel (*d, through_proxies).basis.values.size ();
+    if (options.refine && held < static_cast<std::size_t> (options.zoomout.final_size))
+      m.notes.push_back (d->path + ": holds " + std::to_string (held) + " Laplacian eigenpairs, so refinement stops at " +
+                         std::to_string (held) + " of the " + std::to_string (options.zoomout.final_size) +
+                         " asked for (sgsoft_describe --basis " + std::to_string (options.zoomout.final_size) + " keeps enough)");
+  }
   m.seconds_load = source.seconds_load + target.seconds_load;
   m.seconds_describe = source.seconds_describe + target.seconds_describe;
   m.seconds_proxy = source.seconds_proxy + target.seconds_proxy;

@@ -13,6 +13,14 @@
 #endif
 
 namespace sgsoft_apps {
+
+std::string
+zoomOutDefaults ()
+{
+  const pcl::sgsoft::ZoomOutOptions z;
+  return std::to_string (z.initial_size) + " " + std::to_string (z.final_size) + " " + std::to_string (z.step);
+}
+
 namespace {
 
 /** glibc malloc keeps freed memory for reuse: blocks below 64 MB come from its heaps, and the
@@ -101,7 +109,7 @@ addMapOptions (CLI::App& app, MapFlags& flags)
 {
   const std::string group = "Map refinement";
   app.add_flag ("--raw", flags.raw, "Plain nearest-neighbour map, no spectral refinement")->group (group);
-  app.add_option ("--zoomout", flags.zoomout, "Refinement basis sizes: first, last, step (default 16 64 4)")
+  app.add_option ("--zoomout", flags.zoomout, "Refinement basis sizes: first, last, step (default " + zoomOutDefaults () + ")")
       ->expected (3)
       ->group (group);
   app.add_flag ("--left-right", flags.left_right,
@@ -138,6 +146,8 @@ loadOptions (const MapFlags& flags)
   o.validation.keep_largest_component = flags.largest_component;
   o.validation.max_vertices = flags.max_vertices;
   o.working.vertices = flags.working_resolution;
+  const pcl::sgsoft::DenseMapOptions map = mapOptions (flags);
+  o.basis_size = map.refine ? map.zoomout.final_size : 0;
   return o;
 }
 

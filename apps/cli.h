@@ -45,6 +45,10 @@ addLoadOptions (CLI::App& app, MapFlags& flags);
 pcl::sgsoft::DenseMapOptions
 mapOptions (const MapFlags& flags);
 
+/** ZoomOutOptions' default basis sizes as --zoomout takes them ("first last step"), for help texts. */
+std::string
+zoomOutDefaults ();
+
 /** How the matching apps load shapes: several connected components are matched as a whole
  * (the largest described, the rest through their nearest vertices, with a note), or with
  * --largest-component only the largest is kept; files claiming more than --max-vertices are refused;

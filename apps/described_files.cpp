@@ -60,12 +60,13 @@ namingTheFile (const DescribedFile& d, const Step& step)
 
 /** Network inputs and descriptors of \a surface, into \a shape (with its basis). */
 void
-describeSurface (DescribedFile& d, const Surface& surface, DescribedShape& shape, const LazyModel& model)
+describeSurface (DescribedFile& d, const Surface& surface, DescribedShape& shape, const LazyModel& model,
+                 int basis_size)
 {
   // The inputs need only the configuration: the tensors may still be loading meanwhile. The
   // model's own errors name the model file, outside namingTheFile.
   const auto& options = model.config ().inputs;
-  namingTheFile (d, [&] { d.inputs = computeShapeInputs (surface, options); });
+  namingTheFile (d, [&] { d.inputs = computeShapeInputs (surface, options, nullptr, basis_size); });
   const auto& network = model.get ();
   namingTheFile (d, [&] { shape.descriptors = network.describe (d.inputs); });
   shape.basis = std::move (d.inputs.eigenpairs);
@@ -75,7 +76,8 @@ describeSurface (DescribedFile& d, const Surface& surface, DescribedShape& shape
 
 /** A shape above the working resolution: the proxy is described, and its descriptors lifted. */
 void
-describeThroughProxy (DescribedFile& d, const LazyModel& model, const WorkingResolutionOptions& working)
+describeThroughProxy (DescribedFile& d, const LazyModel& model, const WorkingResolutionOptions& working,
+                      int basis_size)
 {
   auto t = std::chrono::steady_clock::now ();
   namingTheFile (d, [&] {
@@ -84,7 +86,7 @@ describeThroughProxy (DescribedFile& d, const LazyModel& model, const WorkingRes
   d.seconds_proxy = since (t);
   d.notes.push_back (d.path + ": " + std::to_string (d.surface->numVertices ()) + " vertices, described through a " +
                      std::to_string (d.proxy->surface.numVertices ()) + "-vertex working proxy (--working-resolution)");
-  describeSurface (d, d.proxy->surface, d.proxy_shape, model);
+  describeSurface (d, d.proxy->surface, d.proxy_shape, model, basis_size);
   t = std::chrono::steady_clock::now ();
   d.shape.descriptors = liftRows (*d.proxy, d.proxy_shape.descriptors, true);
   d.seconds_proxy += since (t);
@@ -198,11 +200,11 @@ describeFile (const std::string& path, const LazyModel& model, const ShapeLoadOp
   t = std::chrono::steady_clock::now ();
   if (needsWorkingProxy (*d.surface, load_options.working))
   {
-    describeThroughProxy (d, model, load_options.working);
+    describeThroughProxy (d, model, load_options.working, load_options.basis_size);
     d.shape.surface = d.surface.get ();
   }
   else
-    describeSurface (d, *d.surface, d.shape, model);
+    describeSurface (d, *d.surface, d.shape, model, load_options.basis_size);
   d.model_identity = model.identity ();
   d.seconds_describe = since (t);
   return d;

@@ -72,6 +72,8 @@ struct ShapeLoadOptions
 {
   pcl::sgsoft::ValidationOptions validation;
   pcl::sgsoft::WorkingResolutionOptions working;
+  /** Laplacian eigenpairs kept for refinement (computeShapeInputs()'s basis_size; 0: the model's). */
+  int basis_size = 0;
 };
 
 /** A shape file or a descriptor file, described. */

@@ -1,4 +1,4 @@
-// sgsoft_describe SHAPE -o SHAPE.sgdesc [--model FILE] [--no-basis] [--pcd OUT.pcd]   (--help lists them)
+// sgsoft_describe SHAPE -o SHAPE.sgdesc [--model FILE] [--no-basis] [--basis K] [--pcd OUT.pcd]   (--help lists them)
 // Describes a shape once: its descriptors (and the Laplacian basis that refinement needs) in a
 // descriptor file that sgsoft_match takes in place of the shape, without running the network.
 // The file records the model's identity and the shape's vertex numbering: descriptors of another
@@ -16,6 +16,20 @@
 
 using namespace pcl::sgsoft;
 
+namespace {
+
+/** The apps' loading, with the descriptor file's own basis size: the model's eigenpairs unless
+ * \a basis asks for more (a larger basis costs a larger eigensolve). */
+sgsoft_apps::ShapeLoadOptions
+describeOptions (const sgsoft_apps::MapFlags& flags, int basis)
+{
+  sgsoft_apps::ShapeLoadOptions o = sgsoft_apps::loadOptions (flags);
+  o.basis_size = basis;
+  return o;
+}
+
+} // namespace
+
 int
 main (int argc, char** argv)
 {
@@ -30,12 +44,18 @@ main (int argc, char** argv)
   app.add_option ("--model", model_path, "Model file (default: the shipped default model)");
   app.add_flag ("--no-basis", no_basis, "Leave out the Laplacian basis (smaller; the file then matches only with --raw)");
   app.add_option ("--pcd", pcd_path, "Also write the descriptors as a PCD cloud of pcl::SGSoftSignature64");
+  int basis = 0;
+  app.add_option ("--basis", basis,
+                  "Laplacian eigenpairs the file keeps for refinement (0: the model's own, which cost nothing more; "
+                  "for matching with --zoomout F L S, L of them)")
+      ->check (CLI::NonNegativeNumber)
+      ->capture_default_str ();
   sgsoft_apps::addLoadOptions (app, load_flags);
   return sgsoft_apps::runApp (app, argc, argv, [&] {
     if (!isDescriptorFile (out_path))
       throw std::runtime_error (out_path + ": descriptor files end in " + std::string (kDescriptorFileExtension));
     const sgsoft_apps::LazyModel model (model_path);
-    auto described = sgsoft_apps::describeFile (shape_path, model, sgsoft_apps::loadOptions (load_flags), false);
+    auto described = sgsoft_apps::describeFile (shape_path, model, describeOptions (load_flags, basis), false);
     for (const auto& note : described.notes)
       std::cout << "note: " << note << "\n";
     const int rows = described.rows ();

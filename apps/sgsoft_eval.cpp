@@ -108,7 +108,7 @@ main (int argc, char** argv)
   const std::string group = "Map refinement (every report also gives the raw maps' figures)";
   bool raw = false;
   app.add_flag ("--raw", raw, "Plain nearest-neighbour maps, no ZoomOut refinement")->group (group);
-  app.add_option ("--zoomout", zoomout, "Basis sizes: first, last, step (default 16 64 4)")->expected (3)->group (group);
+  app.add_option ("--zoomout", zoomout, "Basis sizes: first, last, step (default " + sgsoft_apps::zoomOutDefaults () + ")")->expected (3)->group (group);
   app.add_option ("--zoomout-samples", options.map.zoomout.samples, "Vertices per shape while the basis grows")->capture_default_str ()
       ->group (group);
   app.add_option ("--zoomout-descriptors", options.map.zoomout.descriptor_weight,

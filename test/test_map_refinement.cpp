@@ -250,6 +250,25 @@ TEST (DenseMap, KeepsAMapThatAlreadyKeepsOrientation)
   EXPECT_GT (m.orientation, 0.9);
 }
 
+TEST (DenseMap, SaysWhenABasisHoldsFewerEigenpairsThanAsked)
+{
+  // A basis smaller than ZoomOut's last size is used as it is, and the map says so (the apps
+  // print a note) rather than pass for the refinement asked for.
+  const Surface s = symmetricEllipsoid (14, 24);
+  DescribedShape shape;
+  shape.surface = &s;
+  shape.descriptors = randomUnitRows (s.numVertices (), 16, 9);
+  shape.basis = unitAreaEigenpairs (s, 24);
+  DenseMapOptions o;
+  o.zoomout = smallZoomOut ();
+  o.zoomout.final_size = 32;
+  EXPECT_EQ (denseMap (shape, shape, o).basis_size, 24);
+  shape.basis = unitAreaEigenpairs (s, 40);
+  EXPECT_EQ (denseMap (shape, shape, o).basis_size, 32);
+  o.refine = false;
+  EXPECT_EQ (denseMap (shape, shape, o).basis_size, 0);
+}
+
 TEST (CorrespondenceEstimationSGSoft, RefinementMendsWrongMatchesAndNeedsBothBases)
 {
   using Cloud = pcl::PointCloud<pcl::PointXYZ>;

@@ -284,6 +284,25 @@ TEST (ShapeInputs, IsolatedVerticesTakeTheirNearestMeshVertexInputs)
   EXPECT_EQ (b.ungroup.centres.row (s.numVertices ()), a.ungroup.centres.row (17));
 }
 
+TEST (ShapeInputs, ALargerRefinementBasisComesFromTheSameSolveAndLeavesTheInputsAlone)
+{
+  // Refinement may ask for more eigenpairs than the model reads: one solve gives both, and the
+  // spectral channels still come from the model's own count.
+  const Surface s = sgsoft_test::makeBumpyShape (1200);
+  const auto o = smallConfig ().inputs;
+  const int extra = o.spectral.eigenpairs + 24;
+  const ShapeInputs a = computeShapeInputs (s, o), b = computeShapeInputs (s, o, nullptr, extra);
+  ASSERT_EQ (a.eigenpairs.vectors.cols (), o.spectral.eigenpairs);
+  ASSERT_EQ (b.eigenpairs.vectors.cols (), extra);
+  EXPECT_LT ((b.features - a.features).norm () / a.features.norm (), 1e-5);
+  for (int k = 0; k < o.spectral.eigenpairs; ++k)
+    EXPECT_NEAR (b.eigenpairs.values[k], a.eigenpairs.values[k], 1e-6 * (1.0 + a.eigenpairs.values[k])) << k;
+  for (int k = o.spectral.eigenpairs; k < extra; ++k)
+    EXPECT_GE (b.eigenpairs.values[k], b.eigenpairs.values[k - 1] - 1e-9) << k;
+  // A basis the surface cannot hold is refused by name, not left to the eigensolver.
+  EXPECT_THROW (computeShapeInputs (s, o, nullptr, s.numVertices ()), SurfaceError);
+}
+
 TEST (ShapeInputs, ASecondComponentTakesItsNearestVerticesInputsOfTheLargest)
 {
   // A small island (a noise fragment of a scan) must not enter the spectrum or the patches:

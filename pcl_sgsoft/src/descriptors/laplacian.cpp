@@ -146,5 +146,16 @@ smallestEigenpairs (const Laplacian& laplacian, int count)
   return out;
 }
 
+Eigenpairs
+leadingEigenpairs (const Eigenpairs& eig, int count)
+{
+  const Eigen::Index k = std::min<Eigen::Index> (std::max (count, 0), eig.values.size ());
+  Eigenpairs out;
+  out.values = eig.values.head (k);
+  out.vectors = eig.vectors.leftCols (k);
+  out.mass = eig.mass;
+  return out;
+}
+
 } // namespace sgsoft
 } // namespace pcl

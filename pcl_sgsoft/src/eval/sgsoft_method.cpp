@@ -39,12 +39,11 @@ SGSoftMethod::SGSoftMethod (const MethodOptions& options)
 ShapeDescription
 SGSoftMethod::describe (const Surface& surface, int basis_size) const
 {
-  auto inputs = std::make_shared<ShapeInputs> (computeShapeInputs (surface, model_->config ().inputs));
+  auto inputs = std::make_shared<ShapeInputs> (computeShapeInputs (surface, model_->config ().inputs, nullptr, basis_size));
   ShapeDescription d;
   d.descriptors = model_->describe (*inputs);
   if (basis_size > 0)
-    d.basis = basis_size <= inputs->eigenpairs.vectors.cols () ? inputs->eigenpairs
-                                                               : unitAreaEigenpairs (surface, basis_size);
+    d.basis = std::move (inputs->eigenpairs);
   inputs->eigenpairs = Eigenpairs (); // the closure below needs only the network inputs
   d.mirrored = [model = model_, inputs] {
     ShapeInputs mirrored = *inputs;

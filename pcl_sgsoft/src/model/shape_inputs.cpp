@@ -79,16 +79,19 @@ oddMomentColumns (const ShapeInputOptions& o)
 
 /** The inputs of a surface every vertex of which lies on a face (or of a cloud). */
 ShapeInputs
-inputsOfReferencedVertices (const Surface& surface, const ShapeInputOptions& o, ShapeInputTimings* timings)
+inputsOfReferencedVertices (const Surface& surface, const ShapeInputOptions& o, ShapeInputTimings* timings,
+                            int basis_size)
 {
   ShapeInputTimings t;
   // The spectral inputs need more vertices than eigenpairs; say so here, naming the file,
   // rather than let the eigensolver fail deep inside.
-  if (surface.numVertices () <= o.spectral.eigenpairs)
+  const int eigenpairs = std::max (o.spectral.eigenpairs, basis_size);
+  if (surface.numVertices () <= eigenpairs)
     throw SurfaceError ((surface.origin.empty () ? std::string ("the surface") : surface.origin) + ": " +
                         std::to_string (surface.numVertices ()) +
-                        " vertices are described (the largest connected component), and the model needs at least " +
-                        std::to_string (o.spectral.eigenpairs + 1) + " (subdivide or resample the shape)");
+                        " vertices are described (the largest connected component), and " +
+                        (eigenpairs == o.spectral.eigenpairs ? std::string ("the model") : std::string ("the refinement basis")) +
+                        " needs at least " + std::to_string (eigenpairs + 1) + " (subdivide or resample the shape)");
   Surface unit = surface;
   normalizeToUnitArea (unit);
   const int n = unit.numVertices ();
@@ -107,9 +110,10 @@ inputsOfReferencedVertices (const Surface& surface, const ShapeInputOptions& o, 
   Eigenpairs eig;
   auto spectral = std::async (std::launch::async, [&] {
     const auto start = std::chrono::steady_clock::now ();
-    eig = smallestEigenpairs (surfaceLaplacian (unit), o.spectral.eigenpairs);
-    hks = heatKernelSignature (eig, o.spectral).array ().max (1e-12f).log ().matrix ();
-    wks = waveKernelSignature (eig, o.spectral).array ().max (1e-12f).log ().matrix ();
+    eig = smallestEigenpairs (surfaceLaplacian (unit), eigenpairs);
+    const Eigenpairs& model_eig = eigenpairs == o.spectral.eigenpairs ? eig : leadingEigenpairs (eig, o.spectral.eigenpairs);
+    hks = heatKernelSignature (model_eig, o.spectral).array ().max (1e-12f).log ().matrix ();
+    wks = waveKernelSignature (model_eig, o.spectral).array ().max (1e-12f).log ().matrix ();
     t.spectral = secondsSince (start);
     if (shared_local)
       shared_local->work ();
@@ -244,12 +248,12 @@ describingRows (const Surface& surface, const Surface& described, const std::vec
 } // namespace
 
 ShapeInputs
-computeShapeInputs (const Surface& surface, const ShapeInputOptions& o, ShapeInputTimings* timings)
+computeShapeInputs (const Surface& surface, const ShapeInputOptions& o, ShapeInputTimings* timings, int basis_size)
 {
   const int n = surface.numVertices ();
   const std::vector<bool> is_described = describedVertices (surface);
   if (std::find (is_described.begin (), is_described.end (), false) == is_described.end ())
-    return inputsOfReferencedVertices (surface, o, timings);
+    return inputsOfReferencedVertices (surface, o, timings, basis_size);
 
   // Isolated vertices (kept by validation so that indices match the file) have no area: left
   // in, each would add a zero eigenvalue with an eigenvector on that one vertex and shift every
@@ -260,7 +264,7 @@ computeShapeInputs (const Surface& surface, const ShapeInputOptions& o, ShapeInp
   described.original_index.clear (); // so that keepVertices maps to this surface's indices
   keepVertices (described, is_described);
   const std::vector<int>& referenced = described.original_index;
-  const ShapeInputs part = inputsOfReferencedVertices (described, o, timings);
+  const ShapeInputs part = inputsOfReferencedVertices (described, o, timings, basis_size);
   const std::vector<int> rows = describingRows (surface, described, is_described);
 
   ShapeInputs in;

@@ -34,7 +34,7 @@ initialMap (const DescriptorMatrix& source_descriptors, const DescriptorMatrix& 
 
 std::vector<int>
 refined (const DescribedShape& source, const DescribedShape& target, const std::vector<int>& map,
-         const DenseMapOptions& o, const DescriptorMatrix& source_descriptors)
+         const DenseMapOptions& o, const DescriptorMatrix& source_descriptors, int* basis_size = nullptr)
 {
   if (!o.refine)
     return map;
@@ -45,6 +45,8 @@ refined (const DescribedShape& source, const DescribedShape& target, const std::
   const int available = static_cast<int> (std::min (source.basis.vectors.cols (), target.basis.vectors.cols ()));
   z.final_size = std::min (z.final_size, available);
   z.initial_size = std::min (z.initial_size, z.final_size);
+  if (basis_size)
+    *basis_size = z.final_size;
   // The descriptor guide is weighted for unit descriptors; histogram descriptors (FPFH, SHOT)
   // are refined by the spectral embedding alone.
   if (o.metric != DescriptorMetric::Cosine)
@@ -86,7 +88,7 @@ denseMap (const DescribedShape& source, const DescribedShape& target, const Dens
   out.raw = initialMap (source.descriptors, target.descriptors, o);
   out.seconds_search = secondsSince (t);
   t = Clock::now ();
-  out.source_to_target = refined (source, target, out.raw, o, source.descriptors);
+  out.source_to_target = refined (source, target, out.raw, o, source.descriptors, &out.basis_size);
   out.seconds_refine = secondsSince (t);
   if (!source.surface || !target.surface || !o.left_right || !mirrored)
     return out;

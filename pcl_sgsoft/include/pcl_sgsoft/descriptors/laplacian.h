@@ -45,5 +45,9 @@ struct Eigenpairs
 Eigenpairs
 smallestEigenpairs (const Laplacian& laplacian, int count);
 
+/** \brief The first \a count eigenpairs of \a eig (all of them when it has fewer). */
+Eigenpairs
+leadingEigenpairs (const Eigenpairs& eig, int count);
+
 } // namespace sgsoft
 } // namespace pcl

@@ -30,8 +30,8 @@ public:
   {
     return model_->describe (surface);
   }
-  /** The network's inputs keep the eigenpairs, so a basis of at most as many costs nothing;
-   * the mirrored descriptors are one more forward pass over the mirrored inputs. */
+  /** The basis comes from the eigensolve of the network's inputs (one solve for both); the
+   * mirrored descriptors are one more forward pass over the mirrored inputs. */
   ShapeDescription
   describe (const Surface& surface, int basis_size) const override;
   DescriptorMetric

@@ -75,6 +75,15 @@ public:
     working_.vertices = vertices;
   }
 
+  /** \brief Laplacian eigenpairs getSpectralBasis() keeps for map refinement (0, the default:
+   * the model's own, which cost nothing more). Set ZoomOutOptions::final_size to refine with a
+   * larger basis than the model's: one eigensolve gives both. */
+  void
+  setBasisSize (int eigenpairs)
+  {
+    basis_size_ = eigenpairs;
+  }
+
   /** \brief The working proxy of the last compute(), or null when the surface was described as it
    * is. With a proxy, getSpectralBasis() has one row per proxy vertex: refine the map between the
    * proxies and carry it to full resolution with sgsoft::liftedMapByPosition(). */
@@ -92,7 +101,7 @@ public:
   }
 
   /** \brief Laplacian eigenpairs of the search surface from the last compute() (those the
-   * network's spectral inputs come from), one row per search-surface vertex (per proxy vertex when
+   * network's spectral inputs come from, or setBasisSize() of them), one row per search-surface vertex (per proxy vertex when
    * getWorkingProxy() is set): for map refinement (CorrespondenceEstimationSGSoft::setSourceBasis,
    * sgsoft::zoomOut). */
   const sgsoft::Eigenpairs&
@@ -115,6 +124,7 @@ private:
   sgsoft::DescriptorMatrix surface_descriptors_;
   sgsoft::Eigenpairs spectral_basis_;
   sgsoft::WorkingResolutionOptions working_;
+  int basis_size_ = 0;
   std::shared_ptr<const sgsoft::WorkingProxy> proxy_;
 };
 

@@ -72,10 +72,13 @@ std::vector<int>
 handednessColumns (const ShapeInputOptions& options);
 
 /** \brief Computes the inputs of a validated surface (mesh: heat method; cloud: graph geodesics).
- * Invariant to rotation, translation and uniform scale of the surface. */
+ * Invariant to rotation, translation and uniform scale of the surface.
+ * \param basis_size eigenpairs to keep in ShapeInputs::eigenpairs for map refinement: one
+ *        eigensolve gives max(basis_size, options.spectral.eigenpairs), and the spectral
+ *        channels read the first options.spectral.eigenpairs of them (0: the model's count). */
 ShapeInputs
 computeShapeInputs (const Surface& surface, const ShapeInputOptions& options = ShapeInputOptions (),
-                    ShapeInputTimings* timings = nullptr);
+                    ShapeInputTimings* timings = nullptr, int basis_size = 0);
 
 /** \brief The last, cheap step of computeShapeInputs(), for inputs computed without it: appends
  * the orientation channels of \a options, zeroes the odd local-frame moments when \a options

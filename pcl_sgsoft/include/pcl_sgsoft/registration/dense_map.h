@@ -74,6 +74,9 @@ struct DenseMap
   double direct_orientation = 0.0; ///< score of the direct candidate
   /** The candidates not returned, when the alternatives were tried. */
   std::vector<std::vector<int>> others;
+  /** Eigenfunctions of refinement's last step: ZoomOutOptions::final_size, or fewer when a
+   * shape's basis holds fewer (0 without refinement). */
+  int basis_size = 0;
   double seconds_search = 0, seconds_refine = 0, seconds_decision = 0;
 };
 

@@ -78,14 +78,14 @@ SGSoftFeatureEstimation<PointInT, PointOutT>::computeFeature (PointCloudOut& out
   if (sgsoft::needsWorkingProxy (surface, working_))
   {
     auto proxy = std::make_shared<sgsoft::WorkingProxy> (sgsoft::buildWorkingProxy (surface, working_));
-    sgsoft::ShapeInputs inputs = sgsoft::computeShapeInputs (proxy->surface, getModel ()->config ().inputs);
+    sgsoft::ShapeInputs inputs = sgsoft::computeShapeInputs (proxy->surface, getModel ()->config ().inputs, nullptr, basis_size_);
     surface_descriptors_ = sgsoft::liftRows (*proxy, getModel ()->describe (inputs), true);
     spectral_basis_ = std::move (inputs.eigenpairs);
     proxy_ = std::move (proxy);
   }
   else
   {
-    sgsoft::ShapeInputs inputs = sgsoft::computeShapeInputs (surface, getModel ()->config ().inputs);
+    sgsoft::ShapeInputs inputs = sgsoft::computeShapeInputs (surface, getModel ()->config ().inputs, nullptr, basis_size_);
     surface_descriptors_ = getModel ()->describe (inputs);
     spectral_basis_ = std::move (inputs.eigenpairs);
   }

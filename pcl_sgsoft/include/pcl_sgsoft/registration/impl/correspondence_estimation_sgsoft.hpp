@@ -74,7 +74,12 @@ CorrespondenceEstimationSGSoft<PointSource, PointTarget, FeatureT, Scalar>::refi
     return false;
   }
   sgsoft::ZoomOutOptions z = zoomout_;
-  z.final_size = std::min<int> (z.final_size, static_cast<int> (std::min (source_basis_.vectors.cols (), target_basis_.vectors.cols ())));
+  const int held = static_cast<int> (std::min (source_basis_.vectors.cols (), target_basis_.vectors.cols ()));
+  if (held < z.final_size)
+    PCL_WARN ("[pcl::registration::%s] The bases hold %d eigenpairs: refinement stops there, not at the %d asked for "
+              "(SGSoftFeatureEstimation::setBasisSize).\n",
+              name, held, z.final_size);
+  z.final_size = std::min (z.final_size, held);
   z.initial_size = std::min (z.initial_size, z.final_size);
   map = sgsoft::zoomOut (source_basis_, target_basis_, map, z, &source_matrix_, &target_matrix_);
   return true;
