@@ -411,6 +411,23 @@ TEST (SyntheticSet, BuildsResumablyWithAnchorsForEveryVertex)
   EXPECT_THROW (loadSyntheticShapesOnto (files, inputs, o.directory + "/cache", std::vector<int> (10, 0)), std::runtime_error);
 }
 
+TEST (SyntheticSet, ANewSetRecordsItsBodyVarietyAndRefusesAnother)
+{
+  // A fresh wide set must build at the first try (its record was once written but not read back,
+  // so a configuration with wide bodies failed on an empty build folder), and a set then asked
+  // for another variety is refused.
+  SyntheticSetOptions o;
+  o.makehuman_dir = SGSOFT_TEST_MAKEHUMAN_DIR;
+  o.directory = sgsoft_test::freshDirectory ("synthetic_wide");
+  o.bodies = 1;
+  o.variants = 1;
+  o.template_vertices = 1500;
+  o.body_variety = "wide";
+  EXPECT_EQ (buildSyntheticSet (o).size (), 1u);
+  o.body_variety = "narrow";
+  EXPECT_THROW (buildSyntheticSet (o), std::runtime_error);
+}
+
 TEST (SyntheticSet, ValidationShapesLoadWithoutTheTrainingShapes)
 {
   SyntheticSetOptions o;

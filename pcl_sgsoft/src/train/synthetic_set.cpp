@@ -58,7 +58,11 @@ checkSetVariety (const fs::path& dir, const std::string& variety)
   else if (fs::exists (dir / "template.lookup") && variety != "narrow")
     recorded = "narrow (built before the variety was recorded)";
   else
+  {
+    // A new set: it records the variety it is built with.
     writeFileAtomically (record.string (), [&] (std::ostream& out) { out << variety << "\n"; });
+    recorded = variety;
+  }
   if (recorded != variety)
     throw std::runtime_error (dir.string () + ": this synthetic set holds " + recorded + " bodies, the configuration asks for " +
                               variety + " ones (use another set_dir)");
