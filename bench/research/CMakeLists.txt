@@ -7,3 +7,8 @@
 # Whether each shape's map onto a model's reference shape keeps orientation, as read and mirrored.
 add_executable(handedness_probe handedness_probe.cpp)
 target_link_libraries(handedness_probe PRIVATE pcl_sgsoft)
+
+# How a one-view scan of a validation shape falls apart (k-NN pieces, near-zero Laplacian
+# eigenvalues) and whether its estimated normals agree with the mesh's.
+add_executable(scan_pieces scan_pieces.cpp)
+target_link_libraries(scan_pieces PRIVATE pcl_sgsoft ${PCL_KDTREE_LIBRARIES})
