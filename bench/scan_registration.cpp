@@ -132,7 +132,9 @@ main (int argc, char** argv)
   app.add_option ("--pairs", pairs, "Scan pairs")->check (CLI::PositiveNumber)->capture_default_str ();
   app.add_option ("--seed", seed, "Views, noise and motions")->capture_default_str ();
   app.add_option ("--leaf", leaf, "Voxel grid both scans are thinned by (x sqrt(area))")->capture_default_str ();
-  bool prerejective = false;
+  bool prerejective = false, verified = false;
+  app.add_flag ("--sgsoft-verified", verified,
+                "Also SGSoft with RANSAC's best hypotheses checked on the whole scans (registerWithSGSoftVerified)");
   app.add_flag ("--sgsoft-prerejective", prerejective,
                 "Also SGSoft descriptors in FPFH's pipeline (SampleConsensusPrerejective in place of reciprocal matches "
                 "and RANSAC)");
@@ -208,6 +210,9 @@ main (int argc, char** argv)
       };
       for (const auto& [method, model] : models)
         score (method, scan_registration::registerWithSGSoft (source, target, model, scale));
+      if (verified)
+        for (const auto& [method, model] : models)
+          score (method + " + verified", scan_registration::registerWithSGSoftVerified (source, target, model, scale));
       if (prerejective)
         for (const auto& [method, model] : models)
           score (method + " + prerejective", scan_registration::registerWithSGSoftPrerejective (source, target, model, scale));

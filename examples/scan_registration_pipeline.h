@@ -12,11 +12,16 @@
 #include <pcl/features/fpfh_omp.h>
 #include <pcl/features/normal_3d_omp.h>
 #include <pcl/filters/voxel_grid.h>
+#include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/registration/correspondence_rejection_sample_consensus.h>
 #include <pcl/registration/icp.h>
 #include <pcl/registration/sample_consensus_prerejective.h>
 
+#include <Eigen/Geometry>
+
+#include <algorithm>
 #include <chrono>
+#include <random>
 #include <stdexcept>
 #include <utility>
 
@@ -134,6 +139,134 @@ registerWithSGSoft (const Cloud::Ptr& source, const Cloud::Ptr& target, const pc
     return r;
   start = std::chrono::steady_clock::now ();
   r.motion = icpPolish (source, target, ransac.getBestTransformation (), scale.icp_distance);
+  r.seconds_icp = secondsSince (start);
+  return r;
+}
+
+/** Fraction of \a source's points that \a motion brings within \a distance of a target point. */
+inline double
+overlapFraction (const Cloud& source, const pcl::KdTreeFLANN<pcl::PointXYZ>& target_tree, const Eigen::Matrix4f& motion,
+                 float distance)
+{
+  std::vector<int> index (1);
+  std::vector<float> squared (1);
+  std::size_t close = 0;
+  for (const auto& p : source)
+  {
+    pcl::PointXYZ q;
+    q.getVector3fMap () = motion.topLeftCorner<3, 3> () * p.getVector3fMap () + motion.topRightCorner<3, 1> ();
+    close += target_tree.nearestKSearch (q, 1, index, squared) == 1 && squared[0] <= distance * distance;
+  }
+  return source.empty () ? 0.0 : static_cast<double> (close) / static_cast<double> (source.size ());
+}
+
+/** A rigid motion and the candidate correspondences it explains. */
+struct Hypothesis
+{
+  Eigen::Matrix4f motion;
+  std::size_t inliers = 0;
+};
+
+/** RANSAC over \a candidates (three at a time, samples whose edge lengths disagree by more than
+ * 10% skipped, as PCL's prerejective pipeline does): the \a keep hypotheses that explain the most
+ * candidates within \a inlier_distance, distinct from each other. Seeded: the same pairs give the
+ * same hypotheses. */
+inline std::vector<Hypothesis>
+bestHypotheses (const Cloud& source, const Cloud& target, const pcl::Correspondences& candidates, float inlier_distance,
+                int iterations, std::size_t keep, std::uint64_t seed = 1)
+{
+  std::vector<Hypothesis> found;
+  if (candidates.size () < 3)
+    return found;
+  std::mt19937_64 rng (seed);
+  auto at = [] (const Cloud& c, int i) { return c[static_cast<std::size_t> (i)].getVector3fMap (); };
+  for (int it = 0; it < iterations; ++it)
+  {
+    std::size_t pick[3];
+    for (auto& k : pick)
+      k = static_cast<std::size_t> (rng () % candidates.size ());
+    if (pick[0] == pick[1] || pick[1] == pick[2] || pick[0] == pick[2])
+      continue;
+    Eigen::Matrix3f from, to;
+    for (int k = 0; k < 3; ++k)
+    {
+      from.col (k) = at (source, candidates[pick[k]].index_query);
+      to.col (k) = at (target, candidates[pick[k]].index_match);
+    }
+    bool similar = true;
+    for (int k = 0; k < 3 && similar; ++k)
+    {
+      const float a = (from.col (k) - from.col ((k + 1) % 3)).norm (), b = (to.col (k) - to.col ((k + 1) % 3)).norm ();
+      similar = std::min (a, b) >= 0.9f * std::max (a, b) && std::max (a, b) > inlier_distance;
+    }
+    if (!similar)
+      continue;
+    Hypothesis h;
+    h.motion = Eigen::umeyama (from, to, false);
+    for (const auto& c : candidates)
+      h.inliers += (h.motion.topLeftCorner<3, 3> () * at (source, c.index_query) + h.motion.topRightCorner<3, 1> () -
+                    at (target, c.index_match))
+                       .squaredNorm () <= inlier_distance * inlier_distance;
+    found.push_back (h);
+  }
+  std::sort (found.begin (), found.end (), [] (const Hypothesis& a, const Hypothesis& b) { return a.inliers > b.inliers; });
+  std::vector<Hypothesis> distinct;
+  for (const auto& h : found)
+  {
+    if (distinct.size () >= keep)
+      break;
+    const bool seen = std::any_of (distinct.begin (), distinct.end (), [&] (const Hypothesis& d) {
+      const Eigen::Matrix3f r = h.motion.topLeftCorner<3, 3> () * d.motion.topLeftCorner<3, 3> ().transpose ();
+      return Eigen::AngleAxisf (r).angle () < 0.05f &&
+             (h.motion.topRightCorner<3, 1> () - d.motion.topRightCorner<3, 1> ()).norm () < 2.0f * inlier_distance;
+    });
+    if (!seen)
+      distinct.push_back (h);
+  }
+  return distinct;
+}
+
+/** SGSoft descriptors and reciprocal matches as registerWithSGSoft(), but RANSAC's best
+ * hypotheses are checked on the whole scans: each of the \a verify best is polished by ICP, and the
+ * one that brings the most source points within the inlier distance of the target wins. A wrong
+ * motion can explain as many descriptor matches as the right one (a body has two arms); it
+ * rarely lays as much of one scan onto the other. */
+inline Result
+registerWithSGSoftVerified (const Cloud::Ptr& source, const Cloud::Ptr& target, const pcl::sgsoft::SGSoftModel::ConstPtr& model,
+                            const Scale& scale, std::size_t verify = 10)
+{
+  Result r;
+  const auto [source_features, target_features] = sgsoftFeatures (source, target, model, r);
+  auto start = std::chrono::steady_clock::now ();
+  pcl::registration::CorrespondenceEstimationSGSoft<pcl::PointXYZ, pcl::PointXYZ> matcher;
+  matcher.setInputSource (source);
+  matcher.setInputTarget (target);
+  matcher.setSourceFeatures (source_features);
+  matcher.setTargetFeatures (target_features);
+  pcl::Correspondences candidates;
+  matcher.determineReciprocalCorrespondences (candidates);
+  r.candidates = candidates.size ();
+  r.matches = candidates;
+  const std::vector<Hypothesis> hypotheses = bestHypotheses (*source, *target, candidates, scale.inlier_distance, 20000, verify);
+  r.seconds_coarse = secondsSince (start);
+  if (hypotheses.empty ())
+    return r;
+  start = std::chrono::steady_clock::now ();
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+  tree.setInputCloud (target);
+  double best = -1;
+  for (const auto& h : hypotheses)
+  {
+    const Eigen::Matrix4f polished = icpPolish (source, target, h.motion, scale.icp_distance);
+    const double overlap = overlapFraction (*source, tree, polished, scale.inlier_distance);
+    if (overlap > best)
+    {
+      best = overlap;
+      r.motion = polished;
+      r.inliers = h.inliers;
+    }
+  }
+  r.found = true;
   r.seconds_icp = secondsSince (start);
   return r;
 }
