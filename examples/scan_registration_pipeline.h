@@ -102,6 +102,22 @@ sgsoftFeatures (const Cloud::Ptr& source, const Cloud::Ptr& target, const pcl::s
   return {source_features, target_features};
 }
 
+/** Pairs of points whose descriptors are each other's nearest: both scans are partial, so only
+ * pairs that choose each other are kept. */
+inline pcl::Correspondences
+reciprocalMatches (const Cloud::Ptr& source, const SGSoftFeatures::Ptr& source_features, const Cloud::Ptr& target,
+                   const SGSoftFeatures::Ptr& target_features)
+{
+  pcl::registration::CorrespondenceEstimationSGSoft<pcl::PointXYZ, pcl::PointXYZ> matcher;
+  matcher.setInputSource (source);
+  matcher.setInputTarget (target);
+  matcher.setSourceFeatures (source_features);
+  matcher.setTargetFeatures (target_features);
+  pcl::Correspondences matches;
+  matcher.determineReciprocalCorrespondences (matches);
+  return matches;
+}
+
 /** SGSoft descriptors, reciprocal nearest descriptors, RANSAC over them, ICP. */
 inline Result
 registerWithSGSoft (const Cloud::Ptr& source, const Cloud::Ptr& target, const pcl::sgsoft::SGSoftModel::ConstPtr& model,
@@ -111,14 +127,8 @@ registerWithSGSoft (const Cloud::Ptr& source, const Cloud::Ptr& target, const pc
   const auto [source_features, target_features] = sgsoftFeatures (source, target, model, r);
 
   auto start = std::chrono::steady_clock::now ();
-  // Both scans are partial: only pairs that choose each other are kept.
-  pcl::registration::CorrespondenceEstimationSGSoft<pcl::PointXYZ, pcl::PointXYZ> matcher;
-  matcher.setInputSource (source);
-  matcher.setInputTarget (target);
-  matcher.setSourceFeatures (source_features);
-  matcher.setTargetFeatures (target_features);
-  auto candidates = pcl::make_shared<pcl::Correspondences> ();
-  matcher.determineReciprocalCorrespondences (*candidates);
+  const auto candidates = pcl::make_shared<pcl::Correspondences> (
+      reciprocalMatches (source, source_features, target, target_features));
   r.candidates = candidates->size ();
   r.matches = *candidates;
 
@@ -238,13 +248,7 @@ registerWithSGSoftVerified (const Cloud::Ptr& source, const Cloud::Ptr& target, 
   Result r;
   const auto [source_features, target_features] = sgsoftFeatures (source, target, model, r);
   auto start = std::chrono::steady_clock::now ();
-  pcl::registration::CorrespondenceEstimationSGSoft<pcl::PointXYZ, pcl::PointXYZ> matcher;
-  matcher.setInputSource (source);
-  matcher.setInputTarget (target);
-  matcher.setSourceFeatures (source_features);
-  matcher.setTargetFeatures (target_features);
-  pcl::Correspondences candidates;
-  matcher.determineReciprocalCorrespondences (candidates);
+  const pcl::Correspondences candidates = reciprocalMatches (source, source_features, target, target_features);
   r.candidates = candidates.size ();
   r.matches = candidates;
   const std::vector<Hypothesis> hypotheses = bestHypotheses (*source, *target, candidates, scale.inlier_distance, 20000, verify);
