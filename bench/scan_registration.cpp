@@ -125,7 +125,7 @@ main (int argc, char** argv)
   std::string human_model = "models/human.sgsoft", zero_shot_model = "models/zero_shot.sgsoft";
   app.add_option ("--data", data, "Benchmark data folder")->capture_default_str ();
   app.add_option ("--human-model", human_model, "The default model")->capture_default_str ();
-  app.add_option ("--zero-shot-model", zero_shot_model, "The zero-shot model")->capture_default_str ();
+  app.add_option ("--zero-shot-model", zero_shot_model, "The zero-shot model (empty: leave it out)")->capture_default_str ();
   app.add_option ("--split", split, "FAUST_r shapes: test (080-099) or train (000-079)")
       ->check (CLI::IsMember ({"test", "train"}))
       ->capture_default_str ();
@@ -145,8 +145,9 @@ main (int argc, char** argv)
   CLI11_PARSE (app, argc, argv);
   try
   {
-    const std::map<std::string, SGSoftModel::ConstPtr> models{{"SGSoft human", SGSoftModel::load (human_model)},
-                                                             {"SGSoft zero-shot", SGSoftModel::load (zero_shot_model)}};
+    std::map<std::string, SGSoftModel::ConstPtr> models{{"SGSoft human", SGSoftModel::load (human_model)}};
+    if (!zero_shot_model.empty ())
+      models.emplace ("SGSoft zero-shot", SGSoftModel::load (zero_shot_model));
     const int first = split == "test" ? 80 : 0, count = split == "test" ? 20 : 80;
     std::mt19937_64 rng (seed);
     std::normal_distribution<double> gauss (0.0, 1.0);

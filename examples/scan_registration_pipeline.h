@@ -69,18 +69,25 @@ thinned (const Cloud::Ptr& cloud, float leaf)
   return out;
 }
 
-/** Point-to-point ICP of source onto target from \a start. */
+/** Point-to-point ICP of source onto target from \a start: first with pairs up to 4 and 2 times
+ * \a max_distance apart, then \a max_distance, so that a coarse motion a few degrees off is pulled
+ * in before the final, tight stage. */
 inline Eigen::Matrix4f
 icpPolish (const Cloud::Ptr& source, const Cloud::Ptr& target, const Eigen::Matrix4f& start, float max_distance)
 {
   pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> icp;
   icp.setInputSource (source);
   icp.setInputTarget (target);
-  icp.setMaxCorrespondenceDistance (max_distance);
   icp.setMaximumIterations (50);
-  Cloud aligned;
-  icp.align (aligned, start);
-  return icp.getFinalTransformation ();
+  Eigen::Matrix4f motion = start;
+  for (const float factor : {4.0f, 2.0f, 1.0f})
+  {
+    icp.setMaxCorrespondenceDistance (factor * max_distance);
+    Cloud aligned;
+    icp.align (aligned, motion);
+    motion = icp.getFinalTransformation ();
+  }
+  return motion;
 }
 
 using SGSoftFeatures = pcl::PointCloud<pcl::SGSoftSignature64>;
