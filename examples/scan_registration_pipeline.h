@@ -2,8 +2,10 @@
 //   SGSoft: SGSoftFeatureEstimation on both scans -> reciprocal descriptor matches
 //           (CorrespondenceEstimationSGSoft) -> CorrespondenceRejectorSampleConsensus -> ICP
 //   FPFH:   NormalEstimationOMP + FPFHEstimationOMP -> SampleConsensusPrerejective -> ICP
-// (PCL's own pipeline, as in its "robust pose estimation" tutorial), and SGSoft descriptors in
-// that same pipeline in place of FPFH. All end in the same point-to-point ICP. Used by example_scan_registration and by bench/scan_registration.
+// (PCL's own pipeline, as in its "robust pose estimation" tutorial), SGSoft descriptors in that
+// same pipeline in place of FPFH, and SGSoft with RANSAC's best motions checked on the whole scans
+// (registerWithSGSoftVerified). All end in the same point-to-point ICP, in three stages (icpPolish).
+// Used by example_scan_registration and by bench/scan_registration.
 #pragma once
 
 #include <pcl_sgsoft/features/sgsoft_feature.h>
