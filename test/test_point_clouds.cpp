@@ -61,6 +61,23 @@ TEST (LocalTriangulation, AreaOfASphereCloud)
   EXPECT_THROW (localTriangulation (withoutFaces (sgsoft_test::makeSphere (8))), SurfaceError);
 }
 
+TEST (LocalTriangulation, CoincidentPointsMakeNoDegenerateTriangles)
+{
+  // A cloud with repeated points (repeated scan returns): every triangle bounds area, the
+  // Laplacian is finite and its eigenpairs can be had (a zero-area triangle made them fail).
+  Surface cloud = withoutFaces (sgsoft_test::makeSphere (1500, 2.0));
+  const Eigen::Index n = cloud.vertices.rows ();
+  cloud.vertices.conservativeResize (n + 3, 3);
+  for (Eigen::Index r = 0; r < 3; ++r)
+    cloud.vertices.row (n + r) = cloud.vertices.row (100 * r);
+  const Surface soup = localTriangulation (cloud);
+  EXPECT_GT (faceAreas (soup).minCoeff (), 0.0);
+  EXPECT_NEAR (totalArea (soup) / kLocalTriangulationMultiplicity, 4.0 * M_PI * 4.0, 0.03 * 16.0 * M_PI);
+  const Eigenpairs e = unitAreaEigenpairs (cloud, 9);
+  EXPECT_NEAR (e.values[0], 0.0, 1e-6);
+  EXPECT_NEAR (e.values[1], 8.0 * M_PI, 0.1 * 8.0 * M_PI);
+}
+
 TEST (PointCloudLaplacian, SphereSpectrumMatchesSphericalHarmonics)
 {
   // Unit area: lambda_l = 4 pi l (l + 1), multiplicity 2l + 1 (as for the mesh, within 10%).

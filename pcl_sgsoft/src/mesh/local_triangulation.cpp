@@ -91,15 +91,23 @@ localTriangulation (const Surface& cloud, int k)
     }
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es (cov);
     const Eigen::Vector3d u = es.eigenvectors ().col (2), v = es.eigenvectors ().col (1);
+    // Coincident points (a scan's repeated returns, a mesh's duplicated vertices) would share
+    // one bisector and make a zero-area triangle, whose cotangent weights are unbounded: each
+    // neighbour position is taken once, and one at the point itself not at all.
     std::vector<Eigen::Vector2d> planar;
     std::vector<int> ids;
+    std::vector<Eigen::Vector3d> offsets;
     for (auto j : idx)
-      if (j != i)
-      {
-        const Eigen::Vector3d d = cloud.vertices.row (j).transpose () - p;
-        planar.emplace_back (d.dot (u), d.dot (v));
-        ids.push_back (j);
-      }
+    {
+      const Eigen::Vector3d d = cloud.vertices.row (j).transpose () - p;
+      const bool repeated = d.squaredNorm () == 0.0 ||
+                            std::any_of (offsets.begin (), offsets.end (), [&] (const Eigen::Vector3d& o) { return o == d; });
+      if (j == i || repeated)
+        continue;
+      offsets.push_back (d);
+      planar.emplace_back (d.dot (u), d.dot (v));
+      ids.push_back (j);
+    }
     // The Delaunay neighbours are those whose bisectors bound the Voronoi cell; consecutive
     // ones (in the cell's order) make the triangles of the point's one-ring.
     const auto cell = voronoiCell (planar);
@@ -112,8 +120,13 @@ localTriangulation (const Surface& cloud, int k)
     for (std::size_t a = 0; a < ring.size () && ring.size () > 2; ++a)
     {
       const int first = ring[a], second = ring[(a + 1) % ring.size ()];
-      if (first >= 0 && second >= 0)
-        faces.emplace_back (i, ids[static_cast<std::size_t> (first)], ids[static_cast<std::size_t> (second)]);
+      if (first < 0 || second < 0)
+        continue;
+      // Three collinear points (in space, though not in the tangent plane) bound no area.
+      const Eigen::Vector3d e1 = offsets[static_cast<std::size_t> (first)], e2 = offsets[static_cast<std::size_t> (second)];
+      if (e1.cross (e2).squaredNorm () <= 1e-24 * std::max (e1.squaredNorm (), e2.squaredNorm ()) * std::max (e1.squaredNorm (), e2.squaredNorm ()))
+        continue;
+      faces.emplace_back (i, ids[static_cast<std::size_t> (first)], ids[static_cast<std::size_t> (second)]);
     }
   }
   Surface out;

@@ -14,7 +14,8 @@ namespace sgsoft {
  * Voronoi cell) make a fan of triangles around it (left open at a boundary). The result is
  * a triangle soup over the cloud's points in which every triangle of the local Delaunay
  * mesh appears about three times (once per corner's fan): divide areas and Laplacian
- * weights by 3.
+ * weights by 3. Coincident points are each other's neighbours in no triangle, and triangles
+ * of three collinear points are left out: neither bounds any area.
  * \throws SurfaceError for fewer than k + 1 points. */
 Surface
 localTriangulation (const Surface& cloud, int k = 10);
