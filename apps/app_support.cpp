@@ -75,11 +75,14 @@ proxyOf (const DescribedFile& d, std::unique_ptr<WorkingProxy>& own)
 
 MatchedShapes
 matchDescribed (const DescribedFile& source, const DescribedFile& target, const LazyModel& model,
-                const DenseMapOptions& options, Directions directions)
+                const DenseMapOptions& requested, Directions directions)
 {
   checkSameModel (source, target, model);
-  if (options.left_right && (source.from_descriptor_file || target.from_descriptor_file))
-    throw std::runtime_error ("--left-right needs the shapes themselves, not descriptor files");
+  // Orientation needs the surfaces and the mirror image needs the inputs, which descriptor files
+  // do not keep: the decision is left out, with a note.
+  DenseMapOptions options = requested;
+  const bool decision_skipped = options.left_right && (source.from_descriptor_file || target.from_descriptor_file);
+  options.left_right = options.left_right && !decision_skipped;
   const bool through_proxies = matchThroughProxies (source, target);
   for (const DescribedFile* d : {&source, &target})
     if (options.refine && matchingLevel (*d, through_proxies).basis.values.size () == 0)
@@ -97,6 +100,8 @@ matchDescribed (const DescribedFile& source, const DescribedFile& target, const 
   m.source_file_vertices = source.file_vertices;
   m.notes = source.notes;
   m.notes.insert (m.notes.end (), target.notes.begin (), target.notes.end ());
+  if (decision_skipped)
+    m.notes.push_back ("no left-right decision for descriptor files (it needs the shapes themselves)");
   for (const DescribedFile* d : {&source, &target})
   {
     const auto held = matchingLevel (*d, through_proxies).basis.values.size ();

@@ -108,13 +108,19 @@ void
 addMapOptions (CLI::App& app, MapFlags& flags)
 {
   const std::string group = "Map refinement";
-  app.add_flag ("--raw", flags.raw, "Plain nearest-neighbour map, no spectral refinement")->group (group);
+  app.add_flag ("--raw", flags.raw, "Plain nearest-neighbour map: no spectral refinement, no left-right decision")->group (group);
   app.add_option ("--zoomout", flags.zoomout, "Refinement basis sizes: first, last, step (default " + zoomOutDefaults () + ")")
       ->expected (3)
       ->group (group);
-  app.add_flag ("--left-right", flags.left_right,
-                "Test-time left-right decision: also map the mirror image and a region-by-region "
-                "combination, keep the one that keeps orientation best (one more network pass)")
+  app.add_flag ("--left-right,!--no-left-right", flags.left_right,
+                "Test-time left-right decision (the default; --no-left-right leaves it out): a map whose orientation "
+                "score is below --min-orientation is compared with the mirror image's map and a region-by-region "
+                "combination, and the one that keeps orientation best is kept (one more network pass)")
+      ->group (group);
+  app.add_option ("--min-orientation", flags.min_orientation,
+                  "Try the alternatives only for maps whose orientation score is below this (1: always)")
+      ->capture_default_str ()
+      ->check (CLI::Range (-1.0, 1.0))
       ->group (group);
   addLoadOptions (app, flags);
 }
@@ -156,7 +162,8 @@ mapOptions (const MapFlags& flags)
 {
   pcl::sgsoft::DenseMapOptions o;
   o.refine = !flags.raw;
-  o.left_right = flags.left_right;
+  o.left_right = flags.left_right && !flags.raw; // --raw: the plain nearest-neighbour map
+  o.min_orientation = flags.min_orientation;
   if (flags.zoomout.size () == 3)
   {
     o.zoomout.initial_size = flags.zoomout[0];

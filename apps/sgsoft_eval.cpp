@@ -107,7 +107,7 @@ main (int argc, char** argv)
   app.add_flag ("--quiet", quiet, "No progress lines");
   const std::string group = "Map refinement (every report also gives the raw maps' figures)";
   bool raw = false;
-  app.add_flag ("--raw", raw, "Plain nearest-neighbour maps, no ZoomOut refinement")->group (group);
+  app.add_flag ("--raw", raw, "Plain nearest-neighbour maps: no ZoomOut refinement, no left-right decision")->group (group);
   app.add_option ("--zoomout", zoomout, "Basis sizes: first, last, step (default " + sgsoft_apps::zoomOutDefaults () + ")")->expected (3)->group (group);
   app.add_option ("--zoomout-samples", options.map.zoomout.samples, "Vertices per shape while the basis grows")->capture_default_str ()
       ->group (group);
@@ -115,11 +115,15 @@ main (int argc, char** argv)
                   "Weight of the descriptors beside the spectral embedding (unit descriptors only)")->capture_default_str ()
       ->group (group);
   app.add_flag ("--zoomout-free", "Do not project the fitted maps onto the orthogonal matrices")->group (group);
-  app.add_flag ("--left-right", options.map.left_right, "Test-time left-right decision (methods that describe mirror "
-                                                        "images)")
+  options.map.left_right = true; // as in the matching apps
+  app.add_flag ("--left-right,!--no-left-right", options.map.left_right,
+                "Test-time left-right decision, for methods that describe mirror images (the default; "
+                "--no-left-right leaves it out)")
       ->group (group);
   app.add_option ("--min-orientation", options.map.min_orientation,
-                  "Make the decision only for maps whose orientation score is below this (1: always)")->capture_default_str ()
+                  "Try the left-right alternatives only for maps whose orientation score is below this (1: always)")
+      ->capture_default_str ()
+      ->check (CLI::Range (-1.0, 1.0))
       ->group (group);
   return sgsoft_apps::runApp (app, argc, argv, [&] {
     // The error-curve PNG is rendered by VTK, which needs a display: without one, run again under
@@ -127,6 +131,7 @@ main (int argc, char** argv)
     const bool can_plot = report.empty () || sgsoft_apps::ensureDisplay (argc, argv);
     options.training_split = split == "train";
     options.map.refine = !raw;
+    options.map.left_right = options.map.left_right && !raw; // --raw: the plain nearest-neighbour maps
     options.progress = !quiet;
     options.classes = splitCommas (classes);
     options.sources = expandShapeNames (sources);

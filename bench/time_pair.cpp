@@ -55,13 +55,19 @@ main (int argc, char** argv)
       DenseMapOptions refine;
       const auto refined = zoomOut (source.basis, target.basis, nn.index, refine.zoomout, &ds, &dt);
       const auto refine_done = Clock::now ();
+      // As the apps make it (the alternatives only below DenseMapOptions::min_orientation), and
+      // with the alternatives always made: the cost for a pair whose map needs them.
       DenseMapOptions decide;
       decide.left_right = true;
-      const auto decided = denseMap (source, target, decide, [&] {
+      const auto mirroredDescriptors = [&] {
         ShapeInputs mirrored = si;
         mirrorShapeInputs (model->config ().inputs, mirrored);
         return model->describe (mirrored);
-      });
+      };
+      const auto decided = denseMap (source, target, decide, mirroredDescriptors);
+      DenseMapOptions always = decide;
+      always.min_orientation = 1.0;
+      const auto decided_always = denseMap (source, target, always, mirroredDescriptors);
       const auto end = Clock::now ();
       auto sec = [] (auto a, auto b) { return std::chrono::duration<double> (b - a).count (); };
       t["geodesics (per shape, in parallel)"].push_back (std::max (ts.geodesics, tt.geodesics));
@@ -72,6 +78,7 @@ main (int argc, char** argv)
       t["retrieval"].push_back (sec (network_done, retrieval_done));
       t["refinement (default)"].push_back (sec (retrieval_done, refine_done));
       t["left-right decision (--left-right)"].push_back (decided.seconds_decision);
+      t["left-right decision, alternatives made (--min-orientation 1)"].push_back (decided_always.seconds_decision);
       t["total, default (inputs, network, retrieval, refinement)"].push_back (sec (start, refine_done));
       (void) refined;
       (void) end;

@@ -66,8 +66,8 @@ tosca=(TOSCA_Isometric --classes david,michael,victoria)
     for v in "${variants[@]}"; do
       IFS='|' read -r name _ _ <<< "$v"
       run=$(run_name "$name" "$seed")
-      printf 'evaluate %q %q FAUST_r\n' "$run" "${run}_eval"
-      printf 'evaluate %q %q %s\n' "$run" "${run}_tosca_eval" "${tosca[*]}"
+      printf 'evaluate %q %q FAUST_r --no-left-right\n' "$run" "${run}_eval"
+      printf 'evaluate %q %q %s --no-left-right\n' "$run" "${run}_tosca_eval" "${tosca[*]}"
     done
     run=$(run_name full "$seed")
     echo "evaluate $run ${run}_left_right_eval FAUST_r --left-right"

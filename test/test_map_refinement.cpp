@@ -250,6 +250,38 @@ TEST (DenseMap, KeepsAMapThatAlreadyKeepsOrientation)
   EXPECT_GT (m.orientation, 0.9);
 }
 
+TEST (DenseMap, MakesTheAlternativesOnlyForMapsBelowTheOrientationThreshold)
+{
+  // The identity keeps orientation (score near +1): by default the mirrored descriptors are not
+  // even computed. With the threshold at 1 they are, and the direct map still wins.
+  const Surface s = symmetricEllipsoid (14, 24);
+  DescribedShape shape;
+  shape.surface = &s;
+  shape.descriptors = randomUnitRows (s.numVertices (), 16, 9);
+  shape.basis = unitAreaEigenpairs (s, 32);
+  const DescriptorMatrix mirrored = rowsOf (shape.descriptors, mirrorPartners (s));
+  int mirrored_passes = 0;
+  const MirroredDescriptors count_passes = [&] {
+    ++mirrored_passes;
+    return mirrored;
+  };
+  DenseMapOptions o;
+  o.zoomout = smallZoomOut ();
+  o.left_right = true;
+  const DenseMap gated = denseMap (shape, shape, o, count_passes);
+  EXPECT_GT (gated.direct_orientation, o.min_orientation);
+  EXPECT_FALSE (gated.tried_alternative);
+  EXPECT_EQ (mirrored_passes, 0);
+  EXPECT_TRUE (gated.others.empty ());
+
+  o.min_orientation = 1.0;
+  const DenseMap always = denseMap (shape, shape, o, count_passes);
+  EXPECT_TRUE (always.tried_alternative);
+  EXPECT_EQ (mirrored_passes, 1);
+  EXPECT_EQ (always.choice, MapChoice::Direct);
+  EXPECT_EQ (always.source_to_target, gated.source_to_target);
+}
+
 TEST (DenseMap, SaysWhenABasisHoldsFewerEigenpairsThanAsked)
 {
   // A basis smaller than ZoomOut's last size is used as it is, and the map says so (the apps

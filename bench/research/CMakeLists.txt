@@ -12,3 +12,8 @@ target_link_libraries(handedness_probe PRIVATE pcl_sgsoft)
 # eigenvalues) and whether its estimated normals agree with the mesh's.
 add_executable(scan_pieces scan_pieces.cpp)
 target_link_libraries(scan_pieces PRIVATE pcl_sgsoft ${PCL_KDTREE_LIBRARIES})
+
+# Which inputs break on a one-view scan: its per-point channels replaced, group by group, by those
+# the whole shape gives the same points, and the scan's map onto the whole mesh scored.
+add_executable(scan_oracle scan_oracle.cpp)
+target_link_libraries(scan_oracle PRIVATE pcl_sgsoft)

@@ -381,6 +381,7 @@ evaluate (const DescriptorMethod& method, const BenchmarkDataset& dataset, const
     all_errors.insert (all_errors.end (), errors.begin (), errors.end ());
     all_raw_errors.insert (all_raw_errors.end (), raw_errors.begin (), raw_errors.end ());
     r.orientation = map.orientation;
+    r.direct_orientation = map.direct_orientation;
     r.tried_alternative = map.tried_alternative;
     r.choice = map.choice;
     if (map.tried_alternative)

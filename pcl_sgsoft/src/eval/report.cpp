@@ -60,6 +60,7 @@ writeJsonReport (const std::string& path, const std::vector<DatasetResult>& resu
                            {"raw_mean_error", p.raw_mean_error},
                            {"points", p.points},
                            {"orientation", p.orientation},
+                           {"direct_orientation", p.direct_orientation},
                            {"tried_alternative", p.tried_alternative},
                            {"choice", p.choice == MapChoice::Direct ? "direct" : p.choice == MapChoice::Mirrored ? "mirrored" : "combined"},
                            {"candidate_mean_errors", p.candidate_mean_errors},

@@ -55,6 +55,7 @@ struct PairResult
   double raw_mean_error = 0.0; ///< of the nearest-neighbour map, before refinement and decision
   int points = 0;              ///< ground-truth points scored (in the partial mode: those the scan saw)
   double orientation = 0.0;    ///< mapOrientation() score of the map (0 when not computed)
+  double direct_orientation = 0.0; ///< ... of the direct (refined descriptor) map, before the decision
   bool tried_alternative = false; ///< the left-right decision also made the mirrored and combined maps
   MapChoice choice = MapChoice::Direct; ///< ... and returned this one
   /** When tried: the error of each candidate (direct, mirrored, combined), for studying the decision. */

@@ -13,7 +13,8 @@
  * source vertex takes its match from whichever of the two maps keeps orientation around it
  * (per-vertex votes of vertexOrientation(), smoothed by projecting them on the first
  * \a region_basis eigenfunctions), and that combination is refined again. Of the three, the map
- * with the best orientation score is returned.
+ * with the best orientation score is returned. Maps that already keep orientation well
+ * (DenseMapOptions::min_orientation) are returned as they are, without the alternatives.
  */
 #pragma once
 
@@ -46,9 +47,12 @@ struct DenseMapOptions
   bool whole_raw_map = false;
   ZoomOutOptions zoomout;
   bool left_right = false; ///< make the left-right decision (needs surfaces and mirrored descriptors)
-  /** ... when the (refined) map's orientation score is below this (+1 keeps orientation
-   * everywhere, -1 reverses it everywhere); 1 = always. */
-  double min_orientation = 1.0;
+  /** ... only when the (refined) map's orientation score is below this (+1 keeps orientation
+   * everywhere, -1 reverses it everywhere; 1 = always). Right maps between FAUST bodies score
+   * 0.65-0.86, and maps that swap a side score lower; 0.6 was chosen on validation pairs (the
+   * best mean error of the thresholds tried, docs/BENCHMARKS.md), and spares most pairs the
+   * mirrored network pass and the two extra refinements. */
+  double min_orientation = 0.6;
   int region_basis = 30; ///< eigenfunctions that smooth the per-vertex orientation votes
 };
 
