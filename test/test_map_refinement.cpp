@@ -234,23 +234,7 @@ TEST (DenseMap, LeftRightDecisionUndoesAWholeMirrorSwap)
   EXPECT_EQ (decided.others.size (), 2u);
 }
 
-TEST (DenseMap, KeepsAMapThatAlreadyKeepsOrientation)
-{
-  const Surface s = symmetricEllipsoid (14, 24);
-  DescribedShape shape;
-  shape.surface = &s;
-  shape.descriptors = randomUnitRows (s.numVertices (), 16, 9);
-  shape.basis = unitAreaEigenpairs (s, 32);
-  DenseMapOptions o;
-  o.zoomout = smallZoomOut ();
-  o.left_right = true;
-  const DescriptorMatrix mirrored = rowsOf (shape.descriptors, mirrorPartners (s));
-  const DenseMap m = denseMap (shape, shape, o, [&] { return mirrored; });
-  EXPECT_EQ (m.choice, MapChoice::Direct);
-  EXPECT_GT (m.orientation, 0.9);
-}
-
-TEST (DenseMap, MakesTheAlternativesOnlyForMapsBelowTheOrientationThreshold)
+TEST (DenseMap, KeepsAMapThatKeepsOrientationAndMakesAlternativesOnlyBelowTheThreshold)
 {
   // The identity keeps orientation (score near +1): by default the mirrored descriptors are not
   // even computed. With the threshold at 1 they are, and the direct map still wins.
@@ -279,6 +263,7 @@ TEST (DenseMap, MakesTheAlternativesOnlyForMapsBelowTheOrientationThreshold)
   EXPECT_TRUE (always.tried_alternative);
   EXPECT_EQ (mirrored_passes, 1);
   EXPECT_EQ (always.choice, MapChoice::Direct);
+  EXPECT_GT (always.orientation, 0.9);
   EXPECT_EQ (always.source_to_target, gated.source_to_target);
 }
 
