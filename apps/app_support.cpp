@@ -140,6 +140,7 @@ matchDescribed (const DescribedFile& source, const DescribedFile& target, const 
     const DenseMap forward = mapOf (source, target, own_source, own_target);
     m.source_to_target = forward.source_to_target;
     m.choice = forward.choice;
+    m.decision_made = options.left_right;
     m.tried_alternative = forward.tried_alternative;
     m.orientation = forward.orientation;
     m.similarity.resize (m.source_to_target.size ());

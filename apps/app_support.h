@@ -29,6 +29,7 @@ struct MatchedShapes
   std::vector<int> source_to_target, target_to_source; // indices into the loaded vertices
   std::vector<float> similarity;                       // cosine similarity of each source match
   pcl::sgsoft::MapChoice choice = pcl::sgsoft::MapChoice::Direct; // what the left-right decision returned
+  bool decision_made = false; // the left-right decision ran (asked for, and both are shapes, not descriptor files)
   bool tried_alternative = false;
   double orientation = 0;                                  // mapOrientation() score of source_to_target
   double seconds_load = 0, seconds_describe = 0, seconds_match = 0, seconds_refine = 0, seconds_decision = 0;

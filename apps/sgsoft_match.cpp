@@ -46,7 +46,7 @@ struct Outputs
 
 void
 printSummary (const sgsoft_apps::MatchedShapes& m, const std::string& source_path, const std::string& target_path,
-              const sgsoft_apps::LazyModel& model, const pcl::sgsoft::DenseMapOptions& options)
+              const sgsoft_apps::LazyModel& model)
 {
   const auto describeSide = [] (const std::string& path, const Surface& s, std::size_t rows) {
     std::ostringstream line;
@@ -74,9 +74,9 @@ printSummary (const sgsoft_apps::MatchedShapes& m, const std::string& source_pat
     std::cout << "left-right decision: "
               << (m.choice == MapChoice::Direct ? "direct map" : m.choice == MapChoice::Mirrored ? "mirrored map" : "combined map")
               << " (orientation score " << m.orientation << ")\n";
-  else if (options.left_right && m.source.numVertices () > 0)
-    std::cout << "left-right decision: direct map kept (orientation score " << m.orientation << ", at least "
-              << options.min_orientation << ": alternatives not needed)\n";
+  else if (m.decision_made)
+    std::cout << "left-right decision: direct map kept (orientation score " << m.orientation
+              << ", at least --min-orientation: alternatives not needed)\n";
 }
 
 void
@@ -218,12 +218,11 @@ main (int argc, char** argv)
     const bool descriptors = isDescriptorFile (source_path) || isDescriptorFile (target_path);
     if (descriptors && (!out.colors.empty () || !out.gt.empty ()))
       throw std::runtime_error ("--colors and --gt need the shapes themselves, not descriptor files");
-    const pcl::sgsoft::DenseMapOptions map_options = sgsoft_apps::mapOptions (map_flags);
-    const auto m = sgsoft_apps::matchFiles (source_path, target_path, model, map_options,
+    const auto m = sgsoft_apps::matchFiles (source_path, target_path, model, sgsoft_apps::mapOptions (map_flags),
                                             !out.colors.empty () ? sgsoft_apps::Directions::Both
                                                                  : sgsoft_apps::Directions::Forward,
                                             sgsoft_apps::loadOptions (map_flags), true);
-    printSummary (m, source_path, target_path, model, map_options);
+    printSummary (m, source_path, target_path, model);
     writeOutputs (m, out);
   });
 }

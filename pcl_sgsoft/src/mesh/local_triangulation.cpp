@@ -124,7 +124,8 @@ localTriangulation (const Surface& cloud, int k)
         continue;
       // Three collinear points (in space, though not in the tangent plane) bound no area.
       const Eigen::Vector3d e1 = offsets[static_cast<std::size_t> (first)], e2 = offsets[static_cast<std::size_t> (second)];
-      if (e1.cross (e2).squaredNorm () <= 1e-24 * std::max (e1.squaredNorm (), e2.squaredNorm ()) * std::max (e1.squaredNorm (), e2.squaredNorm ()))
+      const double longest = std::max (e1.squaredNorm (), e2.squaredNorm ());
+      if (e1.cross (e2).squaredNorm () <= 1e-24 * longest * longest)
         continue;
       faces.emplace_back (i, ids[static_cast<std::size_t> (first)], ids[static_cast<std::size_t> (second)]);
     }
