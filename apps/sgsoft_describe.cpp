@@ -8,6 +8,7 @@
 #include "described_files.h"
 
 #include <pcl_sgsoft/model/descriptor_file.h>
+#include <pcl_sgsoft/registration/spectral_refinement.h>
 
 #include <pcl/console/print.h>
 
@@ -18,8 +19,8 @@ using namespace pcl::sgsoft;
 
 namespace {
 
-/** The apps' loading, with the descriptor file's own basis size: the model's eigenpairs unless
- * \a basis asks for more (a larger basis costs a larger eigensolve). */
+/** The apps' loading, with the descriptor file's own basis size (0: the model's eigenpairs; a
+ * larger basis costs a larger eigensolve). */
 sgsoft_apps::ShapeLoadOptions
 describeOptions (const sgsoft_apps::MapFlags& flags, int basis)
 {
@@ -44,10 +45,11 @@ main (int argc, char** argv)
   app.add_option ("--model", model_path, "Model file (default: the shipped default model)");
   app.add_flag ("--no-basis", no_basis, "Leave out the Laplacian basis (smaller; the file then matches only with --raw)");
   app.add_option ("--pcd", pcd_path, "Also write the descriptors as a PCD cloud of pcl::SGSoftSignature64");
-  int basis = 0;
+  // Refinement's default basis, so that files match as shapes do; 0 saves the larger eigensolve.
+  int basis = pcl::sgsoft::ZoomOutOptions ().final_size;
   app.add_option ("--basis", basis,
-                  "Laplacian eigenpairs the file keeps for refinement (0: the model's own, which cost nothing more; "
-                  "for matching with --zoomout F L S, L of them)")
+                  "Laplacian eigenpairs the file keeps for refinement (refinement's default; 0: the model's own, "
+                  "which cost nothing more; for matching with --zoomout F L S, L of them)")
       ->check (CLI::NonNegativeNumber)
       ->capture_default_str ();
   sgsoft_apps::addLoadOptions (app, load_flags);

@@ -41,8 +41,11 @@ main (int argc, char** argv)
       const auto start = Clock::now ();
       ShapeInputTimings ts, tt;
       // The two shapes' inputs are independent and are computed side by side.
-      auto target_inputs = std::async (std::launch::async, [&] { return computeShapeInputs (tgt, model->config ().inputs, &tt); });
-      const auto si = computeShapeInputs (src, model->config ().inputs, &ts);
+      // With the eigenpairs refinement uses by default (as the apps ask for).
+      const int basis = ZoomOutOptions ().final_size;
+      auto target_inputs =
+          std::async (std::launch::async, [&] { return computeShapeInputs (tgt, model->config ().inputs, &tt, basis); });
+      const auto si = computeShapeInputs (src, model->config ().inputs, &ts, basis);
       const auto ti = target_inputs.get ();
       const auto inputs_done = Clock::now ();
       const auto ds = model->describe (si), dt = model->describe (ti);

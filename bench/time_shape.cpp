@@ -1,6 +1,6 @@
 // time_shape SHAPE [--model FILE] [--repeat N]: the inputs and network pass of one shape, each
 // stage on one thread in turn (geodesic set-up, farthest-point solves, grouping, Laplacian
-// eigenpairs, signatures, local frames, the last step, the network), medians in seconds.
+// eigenpairs (the model's, and refinement's larger basis), signatures, local frames, the last step, the network), medians in seconds.
 // Tells where one shape's descriptors spend their time. A benchmark program, run by hand.
 #include <pcl_sgsoft/descriptors/local_frame_descriptors.h>
 #include <pcl_sgsoft/eval/sgsoft_method.h>
@@ -11,6 +11,7 @@
 #include <pcl_sgsoft/mesh/surface_properties.h>
 #include <pcl_sgsoft/model/sgsoft_model.h>
 #include <pcl_sgsoft/model/shape_inputs.h>
+#include <pcl_sgsoft/registration/spectral_refinement.h>
 
 #include <CLI/CLI.hpp>
 
@@ -48,6 +49,7 @@ main (int argc, char** argv)
       t[name].push_back (std::chrono::duration<double> (now - since).count ());
       since = now;
     };
+    const int refinement_basis = ZoomOutOptions ().final_size; // what the apps ask for
     for (int r = 0; r < repeat; ++r)
     {
       auto start = Clock::now ();
@@ -62,13 +64,15 @@ main (int argc, char** argv)
       lap ("4 Laplacian", start);
       const auto eig = smallestEigenpairs (lb, o.spectral.eigenpairs);
       lap ("5 eigenpairs", start);
+      (void) smallestEigenpairs (lb, refinement_basis);
+      lap ("5b eigenpairs for refinement (ZoomOutOptions::final_size; the model's are the first of them)", start);
       const auto hks = heatKernelSignature (eig, o.spectral);
       const auto wks = waveKernelSignature (eig, o.spectral);
       lap ("6 signatures", start);
       const auto local = localFrameDescriptors (unit, o.local);
       lap ("7 local frames", start);
       ShapeInputTimings stages;
-      const auto inputs = computeShapeInputs (unit, o, &stages);
+      const auto inputs = computeShapeInputs (unit, o, &stages, refinement_basis);
       lap ("8 inputs, as the library computes them (wall, stages side by side)", start);
       t["8c of which geodesic stage (its own wall)"].push_back (stages.geodesics);
       t["8d of which spectral stage (its own wall)"].push_back (stages.spectral);

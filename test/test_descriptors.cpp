@@ -3,7 +3,11 @@
 
 #include <pcl_sgsoft/descriptors/local_frame_descriptors.h>
 #include <pcl_sgsoft/descriptors/orientation_descriptors.h>
+#include <pcl_sgsoft/descriptors/laplacian.h>
 #include <pcl_sgsoft/descriptors/spectral_descriptors.h>
+#include <pcl_sgsoft/mesh/surface_properties.h>
+
+#include <Eigen/Eigenvalues>
 
 #include <gtest/gtest.h>
 
@@ -31,6 +35,41 @@ TEST (Laplacian, UnitSphereSpectrumMatchesSphericalHarmonics)
     EXPECT_NEAR (e.values[k], 2.0 * 4.0 * M_PI, 0.02 * 8.0 * M_PI);
   for (int k = 4; k <= 8; ++k)
     EXPECT_NEAR (e.values[k], 6.0 * 4.0 * M_PI, 0.02 * 24.0 * M_PI);
+}
+
+TEST (Laplacian, EigenpairsBeyondOneBandMatchADenseSolve)
+{
+  // 150 eigenpairs come in three bands (64, 64, 22): none may be missed or repeated at a band's
+  // edge, so every eigenvalue must match the dense solver's, and every pair must solve L phi = lambda M phi.
+  Surface s = sgsoft_test::makeBumpyShape (700);
+  normalizeToUnitArea (s);
+  const Laplacian l = surfaceLaplacian (s);
+  const int count = 150;
+  const Eigenpairs e = smallestEigenpairs (l, count);
+  ASSERT_EQ (e.values.size (), count);
+  const Eigen::VectorXd root_inverse_mass = l.mass.cwiseSqrt ().cwiseInverse ();
+  const Eigen::MatrixXd standard =
+      root_inverse_mass.asDiagonal () * Eigen::MatrixXd (l.stiffness) * root_inverse_mass.asDiagonal ();
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> dense (standard);
+  for (int k = 1; k < count; ++k)
+    EXPECT_NEAR (e.values[k], dense.eigenvalues ()[k], 1e-6 * dense.eigenvalues ()[k]) << "eigenvalue " << k;
+  const Eigen::MatrixXd gram = e.vectors.transpose () * e.mass.asDiagonal () * e.vectors;
+  EXPECT_LT ((gram - Eigen::MatrixXd::Identity (count, count)).cwiseAbs ().maxCoeff (), 1e-6);
+  const Eigen::MatrixXd residual = l.stiffness * e.vectors - l.mass.asDiagonal () * e.vectors * e.values.asDiagonal ();
+  EXPECT_LT (residual.colwise ().norm ().maxCoeff (), 1e-6 * e.values[count - 1]);
+}
+
+TEST (Laplacian, BandsFollowOnThroughRepeatedEigenvalues)
+{
+  // The sphere's eigenvalues l (l + 1) repeat 2l + 1 times, and the first band ends where the
+  // cluster l = 8 (eigenpairs 64 to 80) begins. Each eigenvalue must sit in its own cluster
+  // (neighbouring clusters are 20-30% apart here; the mesh's own error is a few percent).
+  const Eigenpairs e = unitAreaEigenpairs (sgsoft_test::makeSphere (3000), 100);
+  for (int l = 7; l <= 9; ++l)
+    for (int k = l * l; k < std::min ((l + 1) * (l + 1), 100); ++k)
+      EXPECT_NEAR (e.values[k], l * (l + 1) * 4.0 * M_PI, 0.06 * l * (l + 1) * 4.0 * M_PI) << "eigenvalue " << k;
+  const Eigen::MatrixXd gram = e.vectors.transpose () * e.mass.asDiagonal () * e.vectors;
+  EXPECT_LT ((gram - Eigen::MatrixXd::Identity (100, 100)).cwiseAbs ().maxCoeff (), 1e-6);
 }
 
 TEST (SpectralDescriptors, InvariantToRigidMotionAndScale)

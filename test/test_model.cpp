@@ -299,8 +299,12 @@ TEST (ShapeInputs, ALargerRefinementBasisComesFromTheSameSolveAndLeavesTheInputs
     EXPECT_NEAR (b.eigenpairs.values[k], a.eigenpairs.values[k], 1e-6 * (1.0 + a.eigenpairs.values[k])) << k;
   for (int k = o.spectral.eigenpairs; k < extra; ++k)
     EXPECT_GE (b.eigenpairs.values[k], b.eigenpairs.values[k - 1] - 1e-9) << k;
-  // A basis the surface cannot hold is refused by name, not left to the eigensolver.
-  EXPECT_THROW (computeShapeInputs (s, o, nullptr, s.numVertices ()), SurfaceError);
+  // A basis larger than a small surface holds is cut to what it holds (one fewer than its vertices).
+  const Surface small = sgsoft_test::makeBumpyShape (150);
+  const ShapeInputs c = computeShapeInputs (small, o, nullptr, 400);
+  ASSERT_EQ (c.eigenpairs.vectors.cols (), small.numVertices () - 1);
+  for (int k = 1; k < small.numVertices () - 1; ++k)
+    EXPECT_GE (c.eigenpairs.values[k], c.eigenpairs.values[k - 1] - 1e-9) << k;
 }
 
 TEST (ShapeInputs, ASecondComponentTakesItsNearestVerticesInputsOfTheLargest)

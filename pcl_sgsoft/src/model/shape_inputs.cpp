@@ -84,14 +84,14 @@ inputsOfReferencedVertices (const Surface& surface, const ShapeInputOptions& o, 
 {
   ShapeInputTimings t;
   // The spectral inputs need more vertices than eigenpairs; say so here, naming the file,
-  // rather than let the eigensolver fail deep inside.
-  const int eigenpairs = std::max (o.spectral.eigenpairs, basis_size);
-  if (surface.numVertices () <= eigenpairs)
+  // rather than let the eigensolver fail deep inside. A refinement basis larger than a small
+  // shape allows is cut to what it has (refinement then stops there, and says so).
+  if (surface.numVertices () <= o.spectral.eigenpairs)
     throw SurfaceError ((surface.origin.empty () ? std::string ("the surface") : surface.origin) + ": " +
                         std::to_string (surface.numVertices ()) +
-                        " vertices are described (the largest connected component), and " +
-                        (eigenpairs == o.spectral.eigenpairs ? std::string ("the model") : std::string ("the refinement basis")) +
-                        " needs at least " + std::to_string (eigenpairs + 1) + " (subdivide or resample the shape)");
+                        " vertices are described (the largest connected component), and the model needs at least " +
+                        std::to_string (o.spectral.eigenpairs + 1) + " (subdivide or resample the shape)");
+  const int eigenpairs = std::max (o.spectral.eigenpairs, std::min (basis_size, surface.numVertices () - 1));
   Surface unit = surface;
   normalizeToUnitArea (unit);
   const int n = unit.numVertices ();

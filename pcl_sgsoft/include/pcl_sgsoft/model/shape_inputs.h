@@ -75,7 +75,8 @@ handednessColumns (const ShapeInputOptions& options);
  * Invariant to rotation, translation and uniform scale of the surface.
  * \param basis_size eigenpairs to keep in ShapeInputs::eigenpairs for map refinement: one
  *        eigensolve gives max(basis_size, options.spectral.eigenpairs), and the spectral
- *        channels read the first options.spectral.eigenpairs of them (0: the model's count). */
+ *        channels read the first options.spectral.eigenpairs of them (0: the model's count; at
+ *        most one fewer than the surface's vertices, which may hold fewer than asked). */
 ShapeInputs
 computeShapeInputs (const Surface& surface, const ShapeInputOptions& options = ShapeInputOptions (),
                     ShapeInputTimings* timings = nullptr, int basis_size = 0);

@@ -64,7 +64,8 @@ public:
     target_basis_ = basis;
   }
   /** \brief Refine the map of determineCorrespondences() by ZoomOut with \a options (off by default).
-   * The bases need options.final_size eigenpairs (fewer are used as they are, with a warning). */
+   * The bases need options.final_size eigenpairs, 128 by default (SGSoftFeatureEstimation::setBasisSize;
+   * fewer are used as they are, with a warning). */
   void
   setRefinement (bool refine, const sgsoft::ZoomOutOptions& options = sgsoft::ZoomOutOptions ())
   {

@@ -25,9 +25,12 @@ namespace sgsoft {
 /** \brief The basis sizes and the sampling of ZoomOut. */
 struct ZoomOutOptions
 {
+  /** The defaults (16 to 128 in steps of 32) were chosen on validation pairs for both shipped
+   * models (docs/BENCHMARKS.md, "A larger refinement basis"): more eigenfunctions than the
+   * network's 64 sharpen right maps, and a few large steps beat many small ones at 128. */
   int initial_size = 16; ///< k at the first step: small enough to override local mistakes
-  int final_size = 64;   ///< k at the last step (at most the eigenpairs both shapes have)
-  int step = 4;          ///< basis functions added per iteration
+  int final_size = 128;  ///< k at the last step (at most the eigenpairs both shapes have)
+  int step = 32;         ///< basis functions added per iteration
   /** Vertices of each shape used while the basis grows (the last step maps every vertex); the
    * functional map is fitted area-weighted, so the sample need not be uniform. 0 = all vertices. */
   int samples = 1500;
