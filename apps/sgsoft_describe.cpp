@@ -45,11 +45,14 @@ main (int argc, char** argv)
   app.add_option ("--model", model_path, "Model file (default: the shipped default model)");
   app.add_flag ("--no-basis", no_basis, "Leave out the Laplacian basis (smaller; the file then matches only with --raw)");
   app.add_option ("--pcd", pcd_path, "Also write the descriptors as a PCD cloud of pcl::SGSoftSignature64");
-  // Refinement's default basis, so that files match as shapes do; 0 saves the larger eigensolve.
-  int basis = pcl::sgsoft::ZoomOutOptions ().final_size;
+  // The model's own eigenpairs by default: refinement's 128 cost a 5k shape 0.08 s more (0.27 s
+  // against 0.19 s for the whole process), which a file meant for --raw or index search need not pay.
+  int basis = 0;
   app.add_option ("--basis", basis,
-                  "Laplacian eigenpairs the file keeps for refinement (refinement's default; 0: the model's own, "
-                  "which cost nothing more; for matching with --zoomout F L S, L of them)")
+                  "Laplacian eigenpairs the file keeps for refinement (0: the model's own 64, which cost nothing "
+                  "more; refinement's default uses " +
+                      std::to_string (pcl::sgsoft::ZoomOutOptions ().final_size) +
+                      ", and matches a file that holds fewer with that many, with a note)")
       ->check (CLI::NonNegativeNumber)
       ->capture_default_str ();
   sgsoft_apps::addLoadOptions (app, load_flags);

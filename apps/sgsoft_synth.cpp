@@ -11,7 +11,7 @@
 // point cloud of N points, written as human_NNNN.ply with its anchors and labels. --vts (with
 // --remesh or --points) writes ground truth in the FAUST convention: line k of every
 // human_NNNN.vts (1-based) names corresponding vertices, over the template vertices that anchor
-// a vertex of every body.
+// a vertex of every body, and human_NNNN.sym.vts the same points' mirror images (for flip rates).
 // sgsoft_synth --training-set CONFIG.json [--cache DIR] builds (or completes, after a kill)
 // the synthetic training set a makehuman-source training configuration names, with the
 // per-shape network inputs cached, exactly as sgsoft_train will read it.
@@ -35,6 +35,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <random>
 
 namespace fs = std::filesystem;
@@ -115,10 +116,9 @@ writeBody (const fs::path& base, const AnchoredSurface& body, const HumanShape& 
   });
 }
 
-/** FAUST-style ground truth: line k of every body's .vts names the vertex of the k-th template
- * vertex that anchors a vertex of every body. */
-void
-writeCommonGroundTruth (const GeneratedBodies& bodies, int template_vertices)
+/** The template vertices that anchor a vertex of every body, ascending. */
+std::vector<int>
+commonAnchors (const GeneratedBodies& bodies, int template_vertices)
 {
   std::vector<int> common;
   for (int t = 0; t < template_vertices; ++t)
@@ -129,12 +129,55 @@ writeCommonGroundTruth (const GeneratedBodies& bodies, int template_vertices)
     if (everywhere)
       common.push_back (t);
   }
-  for (std::size_t b = 0; b < bodies.stems.size (); ++b)
-    writeFileAtomically (bodies.stems[b] + ".vts", [&] (std::ostream& gt) {
-      for (int t : common)
-        gt << bodies.first_vertex_of_anchor[b][static_cast<std::size_t> (t)] + 1 << "\n";
+  return common;
+}
+
+/** For each of \a common, the one of \a common nearest (on the rest template) to its mirror
+ * vertex: the mirror vertex itself where every body keeps it. */
+std::vector<int>
+mirroredCommonAnchors (const Surface& template_rest, const std::vector<int>& common)
+{
+  const std::vector<int> mirror = mirrorSymmetry (template_rest);
+  std::vector<int> out;
+  out.reserve (common.size ());
+  for (int t : common)
+  {
+    const Eigen::RowVector3d m = template_rest.vertices.row (mirror[static_cast<std::size_t> (t)]);
+    int best = common.front ();
+    double best_distance = std::numeric_limits<double>::infinity ();
+    for (int c : common)
+    {
+      const double d = (template_rest.vertices.row (c) - m).squaredNorm ();
+      if (d < best_distance)
+        best_distance = d, best = c;
+    }
+    out.push_back (best);
+  }
+  return out;
+}
+
+/** FAUST-style ground truth: line k of every body's .vts names the vertex of the k-th template
+ * vertex that anchors a vertex of every body, and line k of its .sym.vts the vertex of that
+ * template vertex's mirror image (the left-right swapped correspondence, for flip rates). */
+void
+writeCommonGroundTruth (const GeneratedBodies& bodies, const Surface& template_rest)
+{
+  const std::vector<int> common = commonAnchors (bodies, template_rest.numVertices ());
+  if (common.empty ())
+    throw std::runtime_error ("no template vertex anchors a vertex of every body: no ground truth to write");
+  const std::vector<int> mirrored = mirroredCommonAnchors (template_rest, common);
+  auto write = [&] (const std::string& path, std::size_t body, const std::vector<int>& anchors) {
+    writeFileAtomically (path, [&] (std::ostream& gt) {
+      for (int t : anchors)
+        gt << bodies.first_vertex_of_anchor[body][static_cast<std::size_t> (t)] + 1 << "\n";
     });
-  std::cout << "ground truth: " << common.size () << " common points in each .vts\n";
+  };
+  for (std::size_t b = 0; b < bodies.stems.size (); ++b)
+  {
+    write (bodies.stems[b] + ".vts", b, common);
+    write (bodies.stems[b] + ".sym.vts", b, mirrored);
+  }
+  std::cout << "ground truth: " << common.size () << " common points in each .vts (and .sym.vts)\n";
 }
 
 /** Records a generated body for the ground truth and (with --grid) the picture. */
@@ -195,7 +238,7 @@ generateBodies (const BodyOptions& o)
   std::cout << "generated " << o.count << " bodies in " << seconds << " s (" << o.count / seconds
             << " bodies/s, including loading the assets)\n";
   if (o.vts)
-    writeCommonGroundTruth (bodies, template_rest.numVertices ());
+    writeCommonGroundTruth (bodies, template_rest);
   if (!o.grid.empty ())
   {
     layoutGrid (bodies.scene, o.columns);
@@ -236,7 +279,8 @@ main (int argc, char** argv)
                   "human_NNNN.ply with its anchors and labels")
       ->check (CLI::PositiveNumber);
   app.add_flag ("--vts", o.vts,
-                "With --remesh or --points: FAUST-style ground truth over the template vertices every body keeps");
+                "With --remesh or --points: FAUST-style ground truth over the template vertices every body keeps "
+                "(.vts, and .sym.vts for the mirror images; sgsoft_eval --dataset DIR reads them)");
   app.add_option ("--bvh", o.bvh, "Pose every body with the first frame of this BVH file");
   auto* set_option = app.add_option ("--training-set", training_set,
                                      "Build (or complete) the synthetic training set of this configuration")

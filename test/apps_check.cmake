@@ -215,14 +215,14 @@ if(rc OR NOT n EQUAL nv2 OR NOT out MATCHES "2 connected components")
   message(FATAL_ERROR "a two-component mesh through a proxy (raw map): ${rc}, ${n} lines for ${nv2}: ${out}${err}")
 endif()
 
-# Descriptor files: a shape described once matches as the shape does, without the network, and
-# descriptors of another model are refused.
-execute_process(COMMAND ${DESCRIBE} ${A} -o ${WORK}/a.sgdesc --pcd ${WORK}/a.pcd RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+# Descriptor files: a shape described once (with refinement's basis) matches as the shape does,
+# without the network, and descriptors of another model are refused.
+execute_process(COMMAND ${DESCRIBE} ${A} -o ${WORK}/a.sgdesc --pcd ${WORK}/a.pcd --basis 128 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 file(STRINGS ${WORK}/a.pcd pcd_header LIMIT_COUNT 10)
 if(NOT pcd_header MATCHES "FIELDS sgsoft64" OR NOT pcd_header MATCHES "COUNT 64")
   message(FATAL_ERROR "--pcd should write a cloud of pcl::SGSoftSignature64: ${pcd_header}")
 endif()
-execute_process(COMMAND ${DESCRIBE} ${B} -o ${WORK}/b.sgdesc RESULT_VARIABLE rc2 ERROR_VARIABLE err2)
+execute_process(COMMAND ${DESCRIBE} ${B} -o ${WORK}/b.sgdesc --basis 128 RESULT_VARIABLE rc2 ERROR_VARIABLE err2)
 if(rc OR rc2 OR NOT out MATCHES "descriptors: .*a.sgdesc")
   message(FATAL_ERROR "sgsoft_describe failed: ${out}${err}${err2}")
 endif()
@@ -233,6 +233,13 @@ file(READ ${WORK}/shapes.map from_shapes)
 file(READ ${WORK}/descriptors.map from_descriptors)
 if(rc OR rc2 OR NOT from_shapes STREQUAL from_descriptors)
   message(FATAL_ERROR "matching descriptor files should give the map of the shapes: ${rc} ${rc2} ${out}")
+endif()
+# By default a file keeps the model's 64 eigenpairs: refinement stops there and says so.
+execute_process(COMMAND ${DESCRIBE} ${B} -o ${WORK}/b64.sgdesc RESULT_VARIABLE rc)
+execute_process(COMMAND ${MATCH} ${WORK}/a.sgdesc ${WORK}/b64.sgdesc --map ${WORK}/descriptors64.map RESULT_VARIABLE rc2
+                OUTPUT_VARIABLE out)
+if(rc OR rc2 OR NOT out MATCHES "b64.sgdesc: holds 64 Laplacian eigenpairs, so refinement stops at 64 of the 128")
+  message(FATAL_ERROR "a file with the model's eigenpairs should be refined with them, with a note: ${rc} ${rc2} ${out}")
 endif()
 execute_process(COMMAND ${MATCH} ${WORK}/a.sgdesc ${WORK}/b.sgdesc --model ${ZERO_SHOT} RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 1 OR NOT err MATCHES "a.sgdesc: described by model")

@@ -79,9 +79,9 @@ constexpr int kBandMargin = 8;
  * where a pivot vanishes, which the solve reports. The standard form spares Lanczos the
  * mass-matrix products of the generalised one (15% of the solve).
  *
- * With  known (orthonormal standard-form eigenvectors already found), the operator is
- * (I - U U^T) (A - sigma I)^-1 (I - U U^T): the known eigenpairs become eigenvalue 0 of it and are
- * never found again, so a later band finds only new ones. */
+ * With \a known (orthonormal standard-form eigenvectors already found), the operator is
+ * (I - U U^T) (A - sigma I)^-1: the known eigenpairs become eigenvalue 0 of it and are never
+ * found again, so a later band finds only new ones. */
 class ShiftInvertStandardForm
 {
 public:
@@ -116,7 +116,7 @@ public:
     return (solver_.vectorD ().array () < 0.0).count ();
   }
 
-  /**  v with its components along the known eigenvectors removed. */
+  /** \a v with its components along the known eigenvectors removed. */
   void
   deflate (Eigen::Ref<Eigen::VectorXd> v) const
   {
@@ -127,9 +127,9 @@ public:
   void
   perform_op (const double* x_in, double* y_out) const
   {
-    scaled_ = Eigen::Map<const Eigen::VectorXd> (x_in, rows ());
-    deflate (scaled_);
-    scaled_.array () *= root_mass_.array ();
+    // (A - sigma I)^-1 keeps each eigenvector's span, so it commutes with the deflation: one
+    // projection, on the way out, gives the deflated operator (two cost 10% more of the band).
+    scaled_ = root_mass_.cwiseProduct (Eigen::Map<const Eigen::VectorXd> (x_in, rows ()));
     Eigen::Map<Eigen::VectorXd> y (y_out, rows ());
     y = solver_.solve (scaled_);
     y.array () *= root_mass_.array ();
@@ -195,22 +195,33 @@ appended (const StandardEigenpairs& a, const StandardEigenpairs& b, Eigen::Index
 
 /** The next \a count eigenpairs above \a found, or false where the band would leave a gap.
  *
- * The shift goes halfway up the band, guessed from Weyl's law (the k-th eigenvalue of a surface
- * grows about linearly in k): lambda_m (1 + count / (2 m)). The band asks for a few more
- * eigenpairs than it keeps; the ones it finds are the nearest the shift that are not known, an
- * unbroken run of the spectrum, and they start right above the known ones exactly when as many
- * of them lie below the shift as the factorisation's inertia counts beyond the known ones. */
+ * The shift goes a third of the way up the band, guessed from Weyl's law (the k-th eigenvalue of
+ * a surface grows about linearly in k): lambda_m (1 + count / (3 m)). Lanczos finds the eigenpairs
+ * nearest the shift, so the band's lower end lies half as far from it as its upper end (halfway
+ * up, a band of 68 missed eigenpairs just above the known ones on a FAUST body). The band asks
+ * for a few more eigenpairs than it keeps; the ones it finds are the nearest the shift that are
+ * not known, an unbroken run of the spectrum, and they start right above the known ones exactly
+ * when as many of them lie below the shift as the factorisation's inertia counts beyond the
+ * known ones. */
 bool
 nextBand (const Laplacian& laplacian, StandardEigenpairs& found, int count)
 {
   const auto m = found.values.size ();
   const double top = found.values[m - 1];
-  const double sigma = top * (1.0 + 0.5 * count / static_cast<double> (m));
+  const double sigma = top * (1.0 + count / (3.0 * static_cast<double> (m)));
   const int asked = std::min<int> (count + kBandMargin, static_cast<int> (laplacian.stiffness.rows () - m - 1));
   if (asked < count || !(top > 0.0))
     return false;
   Eigen::Index below = 0;
-  const StandardEigenpairs band = nearestEigenpairs (laplacian, found.vectors, asked, sigma, &below);
+  StandardEigenpairs band;
+  try
+  {
+    band = nearestEigenpairs (laplacian, found.vectors, asked, sigma, &below);
+  }
+  catch (const std::runtime_error&)
+  {
+    return false; // a vanishing pivot at this shift, or no convergence: the caller solves at once
+  }
   const Eigen::Index band_below = (band.values.array () < sigma).count ();
   if (band_below != below - m)
     return false;

@@ -87,6 +87,16 @@ pairsWithin (const std::vector<BenchmarkShape>& shapes, bool training)
   return pairs;
 }
 
+/** Whether \a dir holds a ground-truth file (.vts). */
+bool
+hasGroundTruth (const fs::path& dir)
+{
+  for (const auto& e : fs::directory_iterator (dir))
+    if (e.is_regular_file () && e.path ().extension () == ".vts")
+      return true;
+  return false;
+}
+
 } // namespace
 
 BenchmarkDataset
@@ -107,8 +117,10 @@ BenchmarkDataset::open (const std::string& dir)
   fs::path corres = mesh_dir / "corres";
   if (!fs::is_directory (corres))
     corres = root / "corres";
+  if (!fs::is_directory (corres) && hasGroundTruth (mesh_dir))
+    corres = mesh_dir; // beside the meshes, as sgsoft_synth --vts writes them
   if (!fs::is_directory (corres))
-    throw std::runtime_error (dir + ": no corres/ folder with the ground-truth .vts files");
+    throw std::runtime_error (dir + ": no corres/ folder with the ground-truth .vts files, and none beside the meshes");
 
   BenchmarkDataset ds;
   ds.root = dir;

@@ -35,7 +35,7 @@ struct ShapePair
 /** \brief The shapes of a benchmark folder.
  *
  * Layout: meshes in DIR/vtx_5k, DIR/shapes_test, DIR/shapes or DIR itself;
- * ground truth in MESHDIR/corres or DIR/corres, one NAME.vts per shape.
+ * ground truth in MESHDIR/corres or DIR/corres, or beside the meshes (as sgsoft_synth --vts writes it), one NAME.vts per shape.
  */
 struct BenchmarkDataset
 {
