@@ -117,9 +117,10 @@ target_link_libraries(test_fuzz_regressions PRIVATE sgsoft_fuzz_readers sgsoft_t
 target_compile_definitions(test_fuzz_regressions PRIVATE SGSOFT_FUZZ_REGRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/data/fuzz")
 gtest_discover_tests(test_fuzz_regressions DISCOVERY_TIMEOUT 60)
 
-# sgsoft_synth --out: the generated bodies and their files.
+# sgsoft_synth --out: the generated bodies and their files, scored as a benchmark by sgsoft_eval.
 add_test(NAME synth_writes_bodies
   COMMAND ${CMAKE_COMMAND} -DSYNTH=$<TARGET_FILE:sgsoft_synth> -DMAKEHUMAN=${SGSOFT_DEFAULT_MAKEHUMAN_DIR}
+    -DEVAL=$<TARGET_FILE:sgsoft_eval>
     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/synth_check -P ${CMAKE_CURRENT_SOURCE_DIR}/synth_check.cmake)
 
 # sgsoft_batch: one process, two MPI ranks, killed and resumed, shards.
