@@ -49,7 +49,7 @@ main (int argc, char** argv)
   // against 0.19 s for the whole process), which a file meant for --raw or index search need not pay.
   int basis = 0;
   app.add_option ("--basis", basis,
-                  "Laplacian eigenpairs the file keeps for refinement (0: the model's own 64, which cost nothing "
+                  "Laplacian eigenpairs the file keeps for refinement (0: the model's own, 64 for the shipped models, which cost nothing "
                   "more; refinement's default uses " +
                       std::to_string (pcl::sgsoft::ZoomOutOptions ().final_size) +
                       ", and matches a file that holds fewer with that many, with a note)")
