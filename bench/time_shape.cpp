@@ -1,6 +1,7 @@
 // time_shape SHAPE [--model FILE] [--repeat N]: the inputs and network pass of one shape, each
 // stage on one thread in turn (geodesic set-up, farthest-point solves, grouping, Laplacian
-// eigenpairs (the model's, and refinement's larger basis), signatures, local frames, the last step, the network), medians in seconds.
+// eigenpairs (the model's, and refinement's larger basis), signatures, local frames, the last
+// step, the network), medians in seconds.
 // Tells where one shape's descriptors spend their time. A benchmark program, run by hand.
 #include <pcl_sgsoft/descriptors/local_frame_descriptors.h>
 #include <pcl_sgsoft/eval/sgsoft_method.h>

@@ -11,9 +11,8 @@
 #include <pcl_sgsoft/mesh/surface_io.h>
 #include <pcl_sgsoft/mesh/surface_properties.h>
 #include <pcl_sgsoft/model/sgsoft_model.h>
-#include <pcl_sgsoft/synth/virtual_scanner.h>
+#include <pcl_sgsoft/eval/evaluation.h>
 
-#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <string>
@@ -77,9 +76,7 @@ main (int argc, char** argv)
   {
     const std::string name = argv[a];
     const Surface mesh = loadSurface (std::string (argv[2]) + "/FAUST_r/vtx_5k/" + name + ".off");
-    VirtualScanOptions o;
-    o.seed = std::hash<std::string> () (name); // as sgsoft_eval's partial mode
-    const VirtualScan scan = virtualScanAroundTheBody (mesh, 1, o);
+    const VirtualScan scan = benchmarkScan (mesh, name, 1); // as sgsoft_eval's partial mode
     Surface cloud;
     cloud.vertices = mesh.vertices;
     const DescriptorMatrix target = model->describe (computeShapeInputs (mesh, options));

@@ -6,13 +6,12 @@
 #include <pcl_sgsoft/descriptors/local_frame_descriptors.h>
 #include <pcl_sgsoft/mesh/surface_io.h>
 #include <pcl_sgsoft/mesh/surface_properties.h>
-#include <pcl_sgsoft/synth/virtual_scanner.h>
+#include <pcl_sgsoft/eval/evaluation.h>
 
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_types.h>
 
 #include <algorithm>
-#include <functional>
 #include <iostream>
 #include <map>
 #include <numeric>
@@ -73,9 +72,7 @@ main (int argc, char** argv)
   {
     const std::string name = argv[a];
     const Surface shape = loadSurface (std::string (argv[1]) + "/FAUST_r/vtx_5k/" + name + ".off");
-    VirtualScanOptions o;
-    o.seed = std::hash<std::string> () (name); // as sgsoft_eval's partial mode
-    const VirtualScan scan = virtualScanAroundTheBody (shape, 1, o);
+    const VirtualScan scan = benchmarkScan (shape, name, 1); // as sgsoft_eval's partial mode
     const Surface& cloud = scan.surface;
     const Eigen::MatrixXd truth = vertexNormals (shape);
     const auto estimated = pointCloudNormals (cloud);

@@ -5,7 +5,6 @@
 #include <pcl_sgsoft/eval/geodesic_error.h>
 #include <pcl_sgsoft/mesh/surface_io.h>
 #include <pcl_sgsoft/mesh/surface_properties.h>
-#include <pcl_sgsoft/synth/virtual_scanner.h>
 
 #include <Eigen/Geometry>
 
@@ -14,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -108,6 +108,14 @@ formatEta (double seconds)
 
 } // namespace
 
+VirtualScan
+benchmarkScan (const Surface& shape, const std::string& name, int views)
+{
+  VirtualScanOptions o;
+  o.seed = std::hash<std::string> () (name);
+  return virtualScanAroundTheBody (shape, views, o);
+}
+
 void
 writeMap (const std::string& path, const std::vector<int>& map)
 {
@@ -168,14 +176,12 @@ orderByTarget (const std::vector<ShapePair>& pairs)
   return order;
 }
 
-/** What a sensor sees of \a shape from \a views directions, as one cloud, with its ground truth
+/** The partial mode's scan of shape \a name (benchmarkScan()), as one cloud, with its ground truth
  * carried over: line k names the scan point of the shape's vertex gt[k] (its first return), or -1. */
 void
-replaceByScan (ShapeData& d, int views, std::uint64_t seed)
+replaceByScan (ShapeData& d, int views, const std::string& name)
 {
-  VirtualScanOptions o;
-  o.seed = seed;
-  VirtualScan scan = virtualScanAroundTheBody (d.surface, views, o);
+  VirtualScan scan = benchmarkScan (d.surface, name, views);
   const std::vector<int>& source_vertex = scan.source_vertex;
   std::vector<int> point_of (static_cast<std::size_t> (d.surface.numVertices ()), -1);
   for (std::size_t i = source_vertex.size (); i-- > 0;)
@@ -232,7 +238,7 @@ private:
     d.gt = readVts (info.gt_path);
     d.sym_gt = info.sym_gt_path.empty () ? info.derived_sym_gt : readVts (info.sym_gt_path);
     if (scanned)
-      replaceByScan (d, options_.partial_views, std::hash<std::string> () (info.name));
+      replaceByScan (d, options_.partial_views, info.name);
     if (options_.random_rotation_seed != 0)
       d.surface = randomlyRotated (d.surface, options_.random_rotation_seed ^ std::hash<std::string> () (info.name));
     const auto start = Clock::now ();

@@ -7,6 +7,7 @@
 #include <pcl_sgsoft/eval/benchmark_dataset.h>
 #include <pcl_sgsoft/eval/descriptor_method.h>
 #include <pcl_sgsoft/registration/dense_map.h>
+#include <pcl_sgsoft/synth/virtual_scanner.h>
 
 #include <string>
 #include <vector>
@@ -81,6 +82,13 @@ struct DatasetResult
 /** \brief Runs \a method on the pairs of \a dataset chosen by \a options. */
 DatasetResult
 evaluate (const DescriptorMethod& method, const BenchmarkDataset& dataset, const EvaluationOptions& options);
+
+/** \brief The scan that the partial mode (EvaluationOptions::partial_views) makes of the benchmark
+ * shape \a name: virtualScanAroundTheBody() from \a views directions with its default rays and
+ * noise, seeded by the name, so that every run, and every probe that studies those scans, sees the
+ * same points. */
+VirtualScan
+benchmarkScan (const Surface& shape, const std::string& name, int views);
 
 /** \brief Writes a map file: one line per source vertex, the 0-based index of its target vertex. */
 void

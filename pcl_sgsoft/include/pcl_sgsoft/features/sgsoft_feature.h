@@ -78,7 +78,7 @@ public:
   /** \brief Laplacian eigenpairs getSpectralBasis() keeps for map refinement (0, the default:
    * the model's own 64, which cost nothing more). Refinement's default basis
    * (sgsoft::ZoomOutOptions::final_size, 128) needs setBasisSize (128): one eigensolve gives both,
-   * about 0.09 s more for a 5k shape. */
+   * about 0.08 s more for a 5k shape. */
   void
   setBasisSize (int eigenpairs)
   {

@@ -49,7 +49,7 @@ struct DenseMapOptions
   bool left_right = false; ///< make the left-right decision (needs surfaces and mirrored descriptors)
   /** ... only when the (refined) map's orientation score is below this (+1 keeps orientation
    * everywhere, -1 reverses it everywhere; 1 = always). Right maps between FAUST bodies score
-   * 0.65-0.86, and maps that swap a side score lower; 0.6 was chosen on validation pairs (the
+   * 0.65-0.89, and maps that swap a side score lower; 0.6 was chosen on validation pairs (the
    * best mean error of the thresholds tried, docs/BENCHMARKS.md), and spares most pairs the
    * mirrored network pass and the two extra refinements. */
   double min_orientation = 0.6;

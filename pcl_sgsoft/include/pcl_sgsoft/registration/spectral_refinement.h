@@ -26,7 +26,7 @@ namespace sgsoft {
 struct ZoomOutOptions
 {
   /** The defaults (16 to 128 in steps of 32) were chosen on validation pairs for both shipped
-   * models (docs/BENCHMARKS.md, "A larger refinement basis"): more eigenfunctions than the
+   * models (docs/BENCHMARKS.md, "The refinement basis: 128 eigenfunctions"): more eigenfunctions than the
    * network's 64 sharpen right maps, and a few large steps beat many small ones at 128. */
   int initial_size = 16; ///< k at the first step: small enough to override local mistakes
   int final_size = 128;  ///< k at the last step (at most the eigenpairs both shapes have)
