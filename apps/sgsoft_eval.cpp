@@ -114,6 +114,9 @@ main (int argc, char** argv)
   app.add_option ("--zoomout-descriptors", options.map.zoomout.descriptor_weight,
                   "Weight of the descriptors beside the spectral embedding (unit descriptors only)")->capture_default_str ()
       ->group (group);
+  app.add_option ("--zoomout-probes", options.map.zoomout.final_probes,
+                  "Last step: search each match among the target sample cells nearest to it (0 = all target vertices)")
+      ->capture_default_str ()->check (CLI::NonNegativeNumber)->group (group);
   app.add_flag ("--zoomout-free", "Do not project the fitted maps onto the orthogonal matrices")->group (group);
   options.map.left_right = true; // as in the matching apps
   app.add_flag ("--left-right,!--no-left-right", options.map.left_right,

@@ -25,6 +25,7 @@ add_library(pcl_sgsoft SHARED
   src/descriptors/descriptor_matching.cpp
   src/registration/map_orientation.cpp
   src/registration/spectral_refinement.cpp
+  src/registration/cell_search.cpp
   src/registration/dense_map.cpp
   src/registration/lifted_map.cpp
   src/registration/deformation_transfer.cpp

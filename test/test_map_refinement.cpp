@@ -173,6 +173,45 @@ TEST (ZoomOut, OrthogonalFitsRecoverMoreThanFreeOnes)
   EXPECT_GT (orthogonal, free + 0.05) << "orthogonal " << orthogonal << ", free " << free;
 }
 
+TEST (ZoomOut, SearchThroughSampleCellsFindsTheExhaustiveSearchsMatches)
+{
+  // The last step searches only the cells of the target samples nearest to each vertex; on a
+  // smooth embedding the true nearest neighbour is nearly always in one of them.
+  const Surface a = sgsoft_test::makeBumpyShape (2000);
+  std::vector<int> perm;
+  const Surface b = permuted (a, perm, 17);
+  const Eigenpairs ea = unitAreaEigenpairs (a, 32), eb = unitAreaEigenpairs (b, 32);
+  const std::vector<int> noisy = corrupted (perm, 0.3, b.numVertices (), 19);
+  ZoomOutOptions o = smallZoomOut ();
+  ASSERT_GT (o.final_probes, 0);
+  ASSERT_LT (2 * o.samples, b.numVertices ()); // so that the cells are used
+  const std::vector<int> through_cells = zoomOut (ea, eb, noisy, o);
+  o.final_probes = 0;
+  const std::vector<int> exhaustive = zoomOut (ea, eb, noisy, o);
+  EXPECT_GT (fractionEqual (through_cells, exhaustive), 0.99);
+  EXPECT_GT (fractionEqual (exhaustive, perm), 0.97);
+}
+
+TEST (ZoomOut, KeptCellsServeTheSameTargetAndRefuseAnother)
+{
+  const Surface a = sgsoft_test::makeBumpyShape (1200);
+  std::vector<int> perm;
+  const Surface b = permuted (a, perm, 23);
+  const Eigenpairs ea = unitAreaEigenpairs (a, 32), eb = unitAreaEigenpairs (b, 32);
+  const std::vector<int> noisy = corrupted (perm, 0.25, b.numVertices (), 29), other = corrupted (perm, 0.4, b.numVertices (), 31);
+  const ZoomOutOptions o = smallZoomOut ();
+  ZoomOutCells cells;
+  const std::vector<int> first = zoomOut (ea, eb, noisy, o, nullptr, nullptr, &cells);
+  ASSERT_FALSE (cells.start.empty ());
+  EXPECT_EQ (first, zoomOut (ea, eb, noisy, o));
+  EXPECT_EQ (zoomOut (ea, eb, other, o, nullptr, nullptr, &cells), zoomOut (ea, eb, other, o));
+  // Cells of a 1200-vertex target do not fit a target of another size.
+  const Surface c = sgsoft_test::makeBumpyShape (1500);
+  const Eigenpairs ec = unitAreaEigenpairs (c, 32);
+  std::vector<int> onto_c (static_cast<std::size_t> (a.numVertices ()), 0);
+  EXPECT_THROW (zoomOut (ea, ec, onto_c, o, nullptr, nullptr, &cells), std::invalid_argument);
+}
+
 TEST (ZoomOut, RefusesMapsAndSizesThatDoNotFit)
 {
   const Surface a = sgsoft_test::makeBumpyShape (400);

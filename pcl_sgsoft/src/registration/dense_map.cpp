@@ -34,7 +34,8 @@ initialMap (const DescriptorMatrix& source_descriptors, const DescriptorMatrix& 
 
 std::vector<int>
 refined (const DescribedShape& source, const DescribedShape& target, const std::vector<int>& map,
-         const DenseMapOptions& o, const DescriptorMatrix& source_descriptors, int* basis_size = nullptr)
+         const DenseMapOptions& o, const DescriptorMatrix& source_descriptors, ZoomOutCells& target_cells,
+         int* basis_size = nullptr)
 {
   if (!o.refine)
     return map;
@@ -50,8 +51,8 @@ refined (const DescribedShape& source, const DescribedShape& target, const std::
   // The descriptor guide is weighted for unit descriptors; histogram descriptors (FPFH, SHOT)
   // are refined by the spectral embedding alone.
   if (o.metric != DescriptorMetric::Cosine)
-    return zoomOut (source.basis, target.basis, map, z);
-  return zoomOut (source.basis, target.basis, map, z, &source_descriptors, &target.descriptors);
+    return zoomOut (source.basis, target.basis, map, z, nullptr, nullptr, &target_cells);
+  return zoomOut (source.basis, target.basis, map, z, &source_descriptors, &target.descriptors, &target_cells);
 }
 
 /** \a f low-passed through the first \a k eigenfunctions: Phi_k Phi_k^T M f. */
@@ -88,7 +89,8 @@ denseMap (const DescribedShape& source, const DescribedShape& target, const Dens
   out.raw = initialMap (source.descriptors, target.descriptors, o);
   out.seconds_search = secondsSince (t);
   t = Clock::now ();
-  out.source_to_target = refined (source, target, out.raw, o, source.descriptors, &out.basis_size);
+  ZoomOutCells target_cells; // made by the first refinement, reused by the candidates'
+  out.source_to_target = refined (source, target, out.raw, o, source.descriptors, target_cells, &out.basis_size);
   out.seconds_refine = secondsSince (t);
   if (!source.surface || !target.surface || !o.left_right || !mirrored)
     return out;
@@ -108,10 +110,10 @@ denseMap (const DescribedShape& source, const DescribedShape& target, const Dens
   out.tried_alternative = true;
 
   std::vector<int> flipped =
-      refined (source, target, initialMap (mirror, target.descriptors, o), o, mirror);
+      refined (source, target, initialMap (mirror, target.descriptors, o), o, mirror, target_cells);
   std::vector<int> combined =
       refined (source, target, combinedByRegion (source, target, out.source_to_target, flipped, o.region_basis), o,
-               source.descriptors);
+               source.descriptors, target_cells);
   std::vector<int> direct = std::move (out.source_to_target);
   const double flipped_score = mapOrientation (*source.surface, *target.surface, flipped).score ();
   const double combined_score = mapOrientation (*source.surface, *target.surface, combined).score ();

@@ -1,4 +1,6 @@
+#include "../blas_product.h"
 #include "../blas_threads.h"
+#include "cell_search.h"
 
 #include <pcl_sgsoft/descriptors/descriptor_matching.h>
 #include <pcl_sgsoft/registration/spectral_refinement.h>
@@ -11,6 +13,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace pcl {
 namespace sgsoft {
@@ -88,35 +91,73 @@ fitFunctionalMap (const Eigenpairs& source, const Eigenpairs& target, const std:
 {
   const std::vector<int> used = rows.empty () ? allRows (source.vectors.rows ()) : rows;
   // Normal equations (A^T W A) C = A^T W B, W the source's vertex areas: k x k, well conditioned
-  // because the eigenvectors are mass-orthonormal.
-  Eigen::MatrixXd a (static_cast<Eigen::Index> (used.size ()), k), b (static_cast<Eigen::Index> (used.size ()), k);
-  for (std::size_t i = 0; i < used.size (); ++i)
+  // because the eigenvectors are mass-orthonormal. The weighted rows are laid out as the columns
+  // of k x n float matrices, so that both products are one BLAS call each (Eigen's double
+  // product was a third of refinement's time); the solve is in double.
+  const auto n = static_cast<Eigen::Index> (used.size ());
+  DescriptorMatrix at (k, n), bt (k, n);
+  for (Eigen::Index i = 0; i < n; ++i)
   {
-    const int x = used[i];
+    const int x = used[static_cast<std::size_t> (i)];
     const double w = std::sqrt (std::max (source.mass[x], 0.0));
-    a.row (static_cast<Eigen::Index> (i)) = w * source.vectors.row (x).leftCols (k);
-    b.row (static_cast<Eigen::Index> (i)) = w * target.vectors.row (source_to_target[static_cast<std::size_t> (x)]).leftCols (k);
+    at.col (i) = (w * source.vectors.row (x).leftCols (k).transpose ()).cast<float> ();
+    bt.col (i) = (w * target.vectors.row (source_to_target[static_cast<std::size_t> (x)]).leftCols (k).transpose ()).cast<float> ();
   }
-  Eigen::MatrixXd ata = a.transpose () * a;
-  const Eigen::MatrixXd atb = a.transpose () * b;
+  DescriptorMatrix ata_f (k, k), atb_f (k, k);
+  productWithTransposed (at.data (), k, at.data (), k, static_cast<int> (n), ata_f.data ());
+  productWithTransposed (at.data (), k, bt.data (), k, static_cast<int> (n), atb_f.data ());
+  Eigen::MatrixXd ata = ata_f.cast<double> ();
+  const Eigen::MatrixXd atb = atb_f.cast<double> ();
   // A tiny ridge keeps the solve defined when the sample is smaller than the basis.
   ata.diagonal ().array () += 1e-9 * std::max (1e-300, ata.diagonal ().maxCoeff ());
   return ata.ldlt ().solve (atb);
 }
 
-std::vector<int>
-pointMapFromFunctionalMap (const Eigenpairs& source, const Eigenpairs& target, const Eigen::MatrixXd& c,
-                           const std::vector<int>& query_rows, const std::vector<int>& reference_rows,
-                           const DescriptorGuide& guide)
+namespace {
+
+/** Both sides of the nearest-neighbour step: Phi_S(x) C for the source rows, Phi_T for the
+ * target rows, with the guide's weighted descriptors appended when it is active. */
+std::pair<DescriptorMatrix, DescriptorMatrix>
+embeddings (const Eigenpairs& source, const Eigenpairs& target, const Eigen::MatrixXd& c, const std::vector<int>& query_rows,
+            const std::vector<int>& reference_rows, const DescriptorGuide& guide)
 {
   const int k = static_cast<int> (c.rows ());
-  DescriptorMatrix query = selectRows (source.vectors, query_rows, k) * c.cast<float> ();
+  // Phi_S C as one BLAS product with C's rows laid out as C^T's.
+  const DescriptorMatrix phi = selectRows (source.vectors, query_rows, k), c_transposed = c.transpose ().cast<float> ();
+  DescriptorMatrix query (phi.rows (), k);
+  productWithTransposed (phi.data (), static_cast<int> (phi.rows ()), c_transposed.data (), k, k, query.data ());
   DescriptorMatrix reference = selectRows (target.vectors, reference_rows, k);
   if (guide.active ())
   {
     query = appendWeighted (query, selectRows (*guide.source, query_rows, guide.source->cols ()), guide.weight);
     reference = appendWeighted (reference, selectRows (*guide.target, reference_rows, guide.target->cols ()), guide.weight);
   }
+  return {std::move (query), std::move (reference)};
+}
+
+/** The last step: every source vertex against every target vertex, exhaustively or through the
+ * cells of the target sample (ZoomOutOptions::final_probes). */
+std::vector<int>
+finalPointMap (const Eigenpairs& source, const Eigenpairs& target, const Eigen::MatrixXd& c,
+               const std::vector<int>& target_sample, const DescriptorGuide& guide, const ZoomOutOptions& o,
+               ZoomOutCells* kept_cells)
+{
+  const bool through_cells = o.final_probes > 0 && target_sample.size () * 2 < static_cast<std::size_t> (target.vectors.rows ());
+  if (!through_cells)
+    return pointMapFromFunctionalMap (source, target, c, {}, {}, guide);
+  const auto [query, reference] = embeddings (source, target, c, {}, {}, guide);
+  ZoomOutCells cells;
+  return nearestThroughCells (query, reference, target_sample, o.final_probes, kept_cells ? *kept_cells : cells);
+}
+
+} // namespace
+
+std::vector<int>
+pointMapFromFunctionalMap (const Eigenpairs& source, const Eigenpairs& target, const Eigen::MatrixXd& c,
+                           const std::vector<int>& query_rows, const std::vector<int>& reference_rows,
+                           const DescriptorGuide& guide)
+{
+  const auto [query, reference] = embeddings (source, target, c, query_rows, reference_rows, guide);
   std::vector<int> map = exactNearestNeighbours (query, reference, DescriptorMetric::Euclidean).index;
   if (!reference_rows.empty ())
     for (int& t : map)
@@ -133,7 +174,8 @@ zoomOutSourceSample (int source_vertices, const ZoomOutOptions& o)
 
 std::vector<int>
 zoomOut (const Eigenpairs& source, const Eigenpairs& target, const std::vector<int>& source_to_target,
-         const ZoomOutOptions& o, const DescriptorMatrix* source_descriptors, const DescriptorMatrix* target_descriptors)
+         const ZoomOutOptions& o, const DescriptorMatrix* source_descriptors, const DescriptorMatrix* target_descriptors,
+         ZoomOutCells* cells)
 {
   checkBasis (source, "source");
   checkBasis (target, "target");
@@ -180,7 +222,7 @@ zoomOut (const Eigenpairs& source, const Eigenpairs& target, const std::vector<i
   Eigen::MatrixXd c = fitFunctionalMap (source, target, sampled_map, o.final_size, source_rows);
   if (o.orthogonal)
     c = nearestOrthogonal (c);
-  return pointMapFromFunctionalMap (source, target, c, {}, {}, guide);
+  return finalPointMap (source, target, c, target_rows, guide, o, cells);
 }
 
 } // namespace sgsoft

@@ -46,6 +46,25 @@ struct ZoomOutOptions
    * models (4 and 12 to 16 were worse), against rows of the embedding whose squared norm is
    * about the basis size. */
   double descriptor_weight = 8.0;
+  /** The last step (every vertex) searches each source vertex's match only among the target
+   * vertices of its \a final_probes nearest target samples' cells (each target vertex belongs to
+   * the sample nearest to it in the same embedding), not among all target vertices: about a
+   * third of the exhaustive search, which is most of refinement's time, and the cells are
+   * reused by further refinements onto the same target (ZoomOutCells). 8 was chosen on FAUST_r
+   * training pairs: its maps differ from the exhaustive search's by at most 0.03 (x100) in a
+   * pair's mean error, 4 by up to 0.01 for the default model. 0 = exhaustive. */
+  int final_probes = 8;
+};
+
+/** \brief The target side of zoomOut()'s last step (ZoomOutOptions::final_probes): each target
+ * vertex's nearest target sample in the final embedding, grouped by sample. Filled by the first
+ * zoomOut() that is given it and reused by the next ones, which must refine onto the same target
+ * with the same options and target descriptors (the matcher's candidates do). */
+struct ZoomOutCells
+{
+  std::vector<int> start;   ///< cell c holds members[start[c] .. start[c + 1])
+  std::vector<int> members; ///< target vertices, cell by cell
+  int reference_rows = 0, reference_columns = 0; ///< the embedding they were made for
 };
 
 /** \brief The functional map (k x k) that best carries the source's first k eigenfunctions
@@ -81,12 +100,14 @@ zoomOutSourceSample (int source_vertices, const ZoomOutOptions& options = ZoomOu
 /** \brief Refines \a source_to_target (one target vertex per source vertex) by ZoomOut; with
  * options.descriptor_weight > 0, \a source_descriptors and \a target_descriptors guide it. Only
  * the entries of zoomOutSourceSample() are read (the others may be -1); every vertex is mapped.
+ * \a cells, when given, keeps the last step's target cells for the next refinement onto the
+ * same target (ZoomOutCells).
  * \throws std::invalid_argument when the map does not fit the bases, the options do not fit
  *         the eigenpairs the bases hold, or descriptors are asked for and do not fit */
 std::vector<int>
 zoomOut (const Eigenpairs& source, const Eigenpairs& target, const std::vector<int>& source_to_target,
          const ZoomOutOptions& options = ZoomOutOptions (), const DescriptorMatrix* source_descriptors = nullptr,
-         const DescriptorMatrix* target_descriptors = nullptr);
+         const DescriptorMatrix* target_descriptors = nullptr, ZoomOutCells* cells = nullptr);
 
 } // namespace sgsoft
 } // namespace pcl
