@@ -4,7 +4,7 @@
 //   FPFH:   NormalEstimationOMP + FPFHEstimationOMP -> SampleConsensusPrerejective -> ICP
 // (PCL's own pipeline, as in its "robust pose estimation" tutorial), SGSoft descriptors in that
 // same pipeline in place of FPFH, and SGSoft with RANSAC's best motions checked on the whole scans
-// (registerWithSGSoftVerified). All end in the same point-to-point ICP, in three stages (icpPolish).
+// (registerWithSGSoftVerified). All end in the same ICP: three point-to-point stages, then generalized ICP (icpPolish).
 // Used by example_scan_registration and by bench/scan_registration.
 #pragma once
 
@@ -17,6 +17,7 @@
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/registration/correspondence_rejection_sample_consensus.h>
 #include <pcl/registration/icp.h>
+#include <pcl/registration/gicp.h>
 #include <pcl/registration/sample_consensus_prerejective.h>
 
 #include <Eigen/Geometry>
@@ -71,9 +72,10 @@ thinned (const Cloud::Ptr& cloud, float leaf)
   return out;
 }
 
-/** Point-to-point ICP of source onto target from \a start: first with pairs up to 4 and 2 times
- * \a max_distance apart, then \a max_distance, so that a coarse motion a few degrees off is pulled
- * in before the final, tight stage. */
+/** ICP of source onto target from \a start: point-to-point with pairs up to 4 and 2 times, then 1
+ * times \a max_distance apart, so that a coarse motion a few degrees off is pulled in, then
+ * generalized ICP (plane-to-plane) at \a max_distance, which stops the overlap of two one-sided
+ * scans sliding along each other where point-to-point ICP settles 2-5 degrees off. */
 inline Eigen::Matrix4f
 icpPolish (const Cloud::Ptr& source, const Cloud::Ptr& target, const Eigen::Matrix4f& start, float max_distance)
 {
@@ -82,14 +84,20 @@ icpPolish (const Cloud::Ptr& source, const Cloud::Ptr& target, const Eigen::Matr
   icp.setInputTarget (target);
   icp.setMaximumIterations (50);
   Eigen::Matrix4f motion = start;
+  Cloud aligned;
   for (const float factor : {4.0f, 2.0f, 1.0f})
   {
     icp.setMaxCorrespondenceDistance (factor * max_distance);
-    Cloud aligned;
     icp.align (aligned, motion);
     motion = icp.getFinalTransformation ();
   }
-  return motion;
+  pcl::GeneralizedIterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> gicp;
+  gicp.setInputSource (source);
+  gicp.setInputTarget (target);
+  gicp.setMaximumIterations (50);
+  gicp.setMaxCorrespondenceDistance (max_distance);
+  gicp.align (aligned, motion);
+  return gicp.getFinalTransformation ();
 }
 
 using SGSoftFeatures = pcl::PointCloud<pcl::SGSoftSignature64>;
