@@ -132,6 +132,27 @@ rowsOf (const DescriptorMatrix& m, const std::vector<int>& rows)
   return out;
 }
 
+/** A bumpy shape, a renumbered copy of it, both bases (32 eigenpairs) and the true map with a
+ * fraction \a wrong of its matches replaced by random vertices (seeds \a seed and seed + 2). */
+struct PermutedPair
+{
+  Surface a, b;
+  std::vector<int> perm, noisy;
+  Eigenpairs ea, eb;
+};
+
+PermutedPair
+permutedPair (int vertices, std::uint64_t seed, double wrong)
+{
+  PermutedPair p;
+  p.a = sgsoft_test::makeBumpyShape (vertices);
+  p.b = permuted (p.a, p.perm, seed);
+  p.ea = unitAreaEigenpairs (p.a, 32);
+  p.eb = unitAreaEigenpairs (p.b, 32);
+  p.noisy = corrupted (p.perm, wrong, p.b.numVertices (), seed + 2);
+  return p;
+}
+
 ZoomOutOptions
 smallZoomOut ()
 {
@@ -147,29 +168,21 @@ smallZoomOut ()
 
 TEST (ZoomOut, RecoversAPermutedCopyFromAMapWithAQuarterWrong)
 {
-  const Surface a = sgsoft_test::makeBumpyShape (1200);
-  std::vector<int> perm;
-  const Surface b = permuted (a, perm, 5);
-  const Eigenpairs ea = unitAreaEigenpairs (a, 32), eb = unitAreaEigenpairs (b, 32);
-  const std::vector<int> noisy = corrupted (perm, 0.25, b.numVertices (), 7);
-  ASSERT_LT (fractionEqual (noisy, perm), 0.8);
-  const std::vector<int> refined = zoomOut (ea, eb, noisy, smallZoomOut ());
-  EXPECT_GT (fractionEqual (refined, perm), 0.97);
+  const PermutedPair p = permutedPair (1200, 5, 0.25);
+  ASSERT_LT (fractionEqual (p.noisy, p.perm), 0.8);
+  const std::vector<int> refined = zoomOut (p.ea, p.eb, p.noisy, smallZoomOut ());
+  EXPECT_GT (fractionEqual (refined, p.perm), 0.97);
 }
 
 TEST (ZoomOut, OrthogonalFitsRecoverMoreThanFreeOnes)
 {
   // The fit from a map with wrong matches is shrunk towards zero; projecting it back onto the
   // orthogonal matrices is what lets the first steps override the wrong matches.
-  const Surface a = sgsoft_test::makeBumpyShape (1200);
-  std::vector<int> perm;
-  const Surface b = permuted (a, perm, 11);
-  const Eigenpairs ea = unitAreaEigenpairs (a, 32), eb = unitAreaEigenpairs (b, 32);
-  const std::vector<int> noisy = corrupted (perm, 0.6, b.numVertices (), 13);
+  const PermutedPair p = permutedPair (1200, 11, 0.6);
   ZoomOutOptions o = smallZoomOut ();
-  const double orthogonal = fractionEqual (zoomOut (ea, eb, noisy, o), perm);
+  const double orthogonal = fractionEqual (zoomOut (p.ea, p.eb, p.noisy, o), p.perm);
   o.orthogonal = false;
-  const double free = fractionEqual (zoomOut (ea, eb, noisy, o), perm);
+  const double free = fractionEqual (zoomOut (p.ea, p.eb, p.noisy, o), p.perm);
   EXPECT_GT (orthogonal, free + 0.05) << "orthogonal " << orthogonal << ", free " << free;
 }
 
@@ -177,39 +190,32 @@ TEST (ZoomOut, SearchThroughSampleCellsFindsTheExhaustiveSearchsMatches)
 {
   // The last step searches only the cells of the target samples nearest to each vertex; on a
   // smooth embedding the true nearest neighbour is nearly always in one of them.
-  const Surface a = sgsoft_test::makeBumpyShape (2000);
-  std::vector<int> perm;
-  const Surface b = permuted (a, perm, 17);
-  const Eigenpairs ea = unitAreaEigenpairs (a, 32), eb = unitAreaEigenpairs (b, 32);
-  const std::vector<int> noisy = corrupted (perm, 0.3, b.numVertices (), 19);
+  const PermutedPair p = permutedPair (2000, 17, 0.3);
   ZoomOutOptions o = smallZoomOut ();
   ASSERT_GT (o.final_probes, 0);
-  ASSERT_LT (2 * o.samples, b.numVertices ()); // so that the cells are used
-  const std::vector<int> through_cells = zoomOut (ea, eb, noisy, o);
+  ASSERT_LT (2 * o.samples, p.b.numVertices ()); // so that the cells are used
+  const std::vector<int> through_cells = zoomOut (p.ea, p.eb, p.noisy, o);
   o.final_probes = 0;
-  const std::vector<int> exhaustive = zoomOut (ea, eb, noisy, o);
+  const std::vector<int> exhaustive = zoomOut (p.ea, p.eb, p.noisy, o);
   EXPECT_GT (fractionEqual (through_cells, exhaustive), 0.99);
-  EXPECT_GT (fractionEqual (exhaustive, perm), 0.97);
+  EXPECT_GT (fractionEqual (exhaustive, p.perm), 0.97);
 }
 
 TEST (ZoomOut, KeptCellsServeTheSameTargetAndRefuseAnother)
 {
-  const Surface a = sgsoft_test::makeBumpyShape (1200);
-  std::vector<int> perm;
-  const Surface b = permuted (a, perm, 23);
-  const Eigenpairs ea = unitAreaEigenpairs (a, 32), eb = unitAreaEigenpairs (b, 32);
-  const std::vector<int> noisy = corrupted (perm, 0.25, b.numVertices (), 29), other = corrupted (perm, 0.4, b.numVertices (), 31);
+  const PermutedPair p = permutedPair (1200, 23, 0.25);
+  const std::vector<int> other = corrupted (p.perm, 0.4, p.b.numVertices (), 31);
   const ZoomOutOptions o = smallZoomOut ();
   ZoomOutCells cells;
-  const std::vector<int> first = zoomOut (ea, eb, noisy, o, nullptr, nullptr, &cells);
+  const std::vector<int> first = zoomOut (p.ea, p.eb, p.noisy, o, nullptr, nullptr, &cells);
   ASSERT_FALSE (cells.start.empty ());
-  EXPECT_EQ (first, zoomOut (ea, eb, noisy, o));
-  EXPECT_EQ (zoomOut (ea, eb, other, o, nullptr, nullptr, &cells), zoomOut (ea, eb, other, o));
+  EXPECT_EQ (first, zoomOut (p.ea, p.eb, p.noisy, o));
+  EXPECT_EQ (zoomOut (p.ea, p.eb, other, o, nullptr, nullptr, &cells), zoomOut (p.ea, p.eb, other, o));
   // Cells of a 1200-vertex target do not fit a target of another size.
   const Surface c = sgsoft_test::makeBumpyShape (1500);
   const Eigenpairs ec = unitAreaEigenpairs (c, 32);
-  std::vector<int> onto_c (static_cast<std::size_t> (a.numVertices ()), 0);
-  EXPECT_THROW (zoomOut (ea, ec, onto_c, o, nullptr, nullptr, &cells), std::invalid_argument);
+  std::vector<int> onto_c (static_cast<std::size_t> (p.a.numVertices ()), 0);
+  EXPECT_THROW (zoomOut (p.ea, ec, onto_c, o, nullptr, nullptr, &cells), std::invalid_argument);
 }
 
 TEST (ZoomOut, RefusesMapsAndSizesThatDoNotFit)
