@@ -1,5 +1,5 @@
-// Nearest neighbours through a sample's cells: the last ZoomOut step's search at a third of the
-// exhaustive cost.
+// Nearest neighbours through a sample's cells: the last ZoomOut step's search at under half the
+// exhaustive cost once the cells are made.
 #pragma once
 
 #include <pcl_sgsoft/descriptors/descriptor_matching.h>

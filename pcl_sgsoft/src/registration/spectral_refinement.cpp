@@ -92,8 +92,9 @@ fitFunctionalMap (const Eigenpairs& source, const Eigenpairs& target, const std:
   const std::vector<int> used = rows.empty () ? allRows (source.vectors.rows ()) : rows;
   // Normal equations (A^T W A) C = A^T W B, W the source's vertex areas: k x k, well conditioned
   // because the eigenvectors are mass-orthonormal. The weighted rows are laid out as the columns
-  // of k x n float matrices, so that both products are one BLAS call each (Eigen's double
-  // product was a third of refinement's time); the solve is in double.
+  // of k x n float matrices, so that both products are one BLAS call each (with Phi C below,
+  // about 0.01 s of a 5k pair's 0.17 s of refinement CPU time against Eigen's double products);
+  // the solve is in double.
   const auto n = static_cast<Eigen::Index> (used.size ());
   DescriptorMatrix at (k, n), bt (k, n);
   for (Eigen::Index i = 0; i < n; ++i)

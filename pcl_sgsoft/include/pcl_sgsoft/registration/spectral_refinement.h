@@ -48,9 +48,10 @@ struct ZoomOutOptions
   double descriptor_weight = 8.0;
   /** The last step (every vertex) searches each source vertex's match only among the target
    * vertices of its \a final_probes nearest target samples' cells (each target vertex belongs to
-   * the sample nearest to it in the same embedding), not among all target vertices: about a
-   * third of the exhaustive search, which is most of refinement's time, and the cells are
-   * reused by further refinements onto the same target (ZoomOutCells). 8 was chosen on FAUST_r
+   * the sample nearest to it in the same embedding), not among all target vertices. For 5k
+   * shapes that is under half the exhaustive search's time (the search most of refinement
+   * spends), plus the cells' own assignment, which further refinements onto the same target
+   * reuse (ZoomOutCells). 8 was chosen on FAUST_r
    * training pairs: its maps differ from the exhaustive search's by at most 0.03 (x100) in a
    * pair's mean error, 4 by up to 0.01 for the default model. 0 = exhaustive. */
   int final_probes = 8;
