@@ -122,6 +122,7 @@ matchDescribed (const DescribedFile& source, const DescribedFile& target, const 
     m.seconds_match += map.seconds_search;
     m.seconds_refine += map.seconds_refine;
     m.seconds_decision += map.seconds_decision;
+    m.seconds_consistency += map.seconds_consistency;
     if (through_proxies)
     {
       const auto t = std::chrono::steady_clock::now ();
@@ -143,6 +144,10 @@ matchDescribed (const DescribedFile& source, const DescribedFile& target, const 
     m.decision_made = options.left_right;
     m.tried_alternative = forward.tried_alternative;
     m.orientation = forward.orientation;
+    m.consistency_checked = forward.consistency_checked;
+    m.repaired = forward.repaired;
+    m.distortion_before = forward.distortion_before;
+    m.distortion = forward.distortion;
     m.similarity.resize (m.source_to_target.size ());
     for (std::size_t i = 0; i < m.source_to_target.size (); ++i)
       m.similarity[i] = source.shape.descriptors.row (static_cast<Eigen::Index> (i))

@@ -32,7 +32,9 @@ struct MatchedShapes
   bool decision_made = false; // the left-right decision ran (asked for, and both are shapes, not descriptor files)
   bool tried_alternative = false;
   double orientation = 0;                                  // mapOrientation() score of source_to_target
-  double seconds_load = 0, seconds_describe = 0, seconds_match = 0, seconds_refine = 0, seconds_decision = 0;
+  bool consistency_checked = false, repaired = false; // the anchor check ran / replaced the map
+  double distortion_before = 0, distortion = 0;      // its distortions of the decided and returned maps
+  double seconds_load = 0, seconds_describe = 0, seconds_match = 0, seconds_refine = 0, seconds_decision = 0, seconds_consistency = 0;
   double seconds_proxy = 0; // building working proxies and lifting descriptors (inside seconds_describe)
   double seconds_lift = 0;  // carrying proxy maps to every vertex
   std::vector<std::string> notes; // what loading repaired or decided, "FILE: note" each

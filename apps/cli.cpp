@@ -122,6 +122,11 @@ addMapOptions (CLI::App& app, MapFlags& flags)
       ->capture_default_str ()
       ->check (CLI::Range (-1.0, 1.0))
       ->group (group);
+  app.add_flag ("--consistency,!--no-consistency", flags.consistency,
+                "Anchor check after the left-right decision: a map whose anchors' geodesic distances disagree "
+                "between the shapes (a limb matched to the other side) is matched again with those distances "
+                "beside the descriptors, and the repair is kept if it is less distorted")
+      ->group (group);
   addLoadOptions (app, flags);
 }
 
@@ -164,6 +169,7 @@ mapOptions (const MapFlags& flags)
   o.refine = !flags.raw;
   o.left_right = flags.left_right && !flags.raw; // --raw: the plain nearest-neighbour map
   o.min_orientation = flags.min_orientation;
+  o.consistency.enabled = flags.consistency && !flags.raw;
   if (flags.zoomout.size () == 3)
   {
     o.zoomout.initial_size = flags.zoomout[0];

@@ -21,13 +21,14 @@ namespace sgsoft_apps {
 int
 runApp (CLI::App& app, int argc, char** argv, const std::function<void ()>& body);
 
-/** What the matching apps share: --raw, --zoomout F L S, --[no-]left-right, --min-orientation S, --largest-component,
+/** What the matching apps share: --raw, --zoomout F L S, --[no-]left-right, --min-orientation S, --[no-]consistency, --largest-component,
  * --max-vertices N, --working-resolution N. */
 struct MapFlags
 {
   bool raw = false;
   bool left_right = true; ///< on by default: it changes only maps that reverse orientation (docs/BENCHMARKS.md)
   double min_orientation = pcl::sgsoft::DenseMapOptions ().min_orientation;
+  bool consistency = pcl::sgsoft::ConsistencyOptions ().enabled; ///< the anchor check (map_consistency.h)
   std::vector<int> zoomout; ///< first, last, step; empty = the defaults
   bool largest_component = false;
   std::size_t max_vertices = pcl::sgsoft::kDefaultMaxVertices;

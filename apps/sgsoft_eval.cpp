@@ -128,6 +128,24 @@ main (int argc, char** argv)
       ->capture_default_str ()
       ->check (CLI::Range (-1.0, 1.0))
       ->group (group);
+  app.add_flag ("--consistency,!--no-consistency", options.map.consistency.enabled,
+                "Anchor check after the left-right decision: repair limbs whose geodesic distances to the rest "
+                "disagree between the shapes")
+      ->group (group);
+  app.add_option ("--consistency-anchors", options.map.consistency.anchors, "Anchors of the check")
+      ->capture_default_str ()->check (CLI::Range (4, 256))->group (group);
+  app.add_option ("--consistency-threshold", options.map.consistency.max_anchor_distortion,
+                  "Largest mean distortion of a consistent anchor (units of sqrt(area))")
+      ->capture_default_str ()->check (CLI::PositiveNumber)->group (group);
+  app.add_option ("--consistency-weight", options.map.consistency.distance_weight,
+                  "Weight of the anchor distances beside the descriptors in the repair")
+      ->capture_default_str ()->check (CLI::PositiveNumber)->group (group);
+  app.add_option ("--consistency-repair-above", options.map.consistency.repair_above,
+                  "Repair only maps whose mean anchor distortion is at least this")
+      ->capture_default_str ()->group (group);
+  app.add_option ("--consistency-margin", options.map.consistency.orientation_margin,
+                  "Keep the least distorted map among those within this orientation score of the best")
+      ->capture_default_str ()->group (group);
   return sgsoft_apps::runApp (app, argc, argv, [&] {
     // The error-curve PNG is rendered by VTK, which needs a display: without one, run again under
     // xvfb-run (before any work); where neither is to be had, the PNG is left out.
@@ -135,6 +153,7 @@ main (int argc, char** argv)
     options.training_split = split == "train";
     options.map.refine = !raw;
     options.map.left_right = options.map.left_right && !raw; // --raw: the plain nearest-neighbour maps
+    options.map.consistency.enabled = options.map.consistency.enabled && !raw;
     options.progress = !quiet;
     options.classes = splitCommas (classes);
     options.sources = expandShapeNames (sources);

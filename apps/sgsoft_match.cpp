@@ -65,6 +65,8 @@ printSummary (const sgsoft_apps::MatchedShapes& m, const std::string& source_pat
     std::cout << " (of which working proxies and lifting " << m.seconds_proxy << " s)";
   std::cout << ", matching " << m.seconds_match << " s, refinement " << m.seconds_refine << " s, left-right "
             << m.seconds_decision << " s";
+  if (m.seconds_consistency > 0)
+    std::cout << ", anchor check " << m.seconds_consistency << " s";
   if (m.seconds_lift > 0)
     std::cout << ", full-resolution map " << m.seconds_lift << " s";
   std::cout << "\n";
@@ -77,6 +79,9 @@ printSummary (const sgsoft_apps::MatchedShapes& m, const std::string& source_pat
   else if (m.decision_made)
     std::cout << "left-right decision: direct map kept (orientation score " << m.orientation
               << ", at least --min-orientation: alternatives not needed)\n";
+  if (m.consistency_checked)
+    std::cout << "anchor check: " << (m.repaired ? "repaired map kept" : "map kept") << " (distortion "
+              << m.distortion_before << (m.repaired ? " -> " + std::to_string (m.distortion) : std::string ()) << ")\n";
 }
 
 void

@@ -27,6 +27,7 @@ add_library(pcl_sgsoft SHARED
   src/registration/spectral_refinement.cpp
   src/registration/cell_search.cpp
   src/registration/dense_map.cpp
+  src/registration/map_consistency.cpp
   src/registration/lifted_map.cpp
   src/registration/deformation_transfer.cpp
   src/registration/sgsoft_registration.cpp

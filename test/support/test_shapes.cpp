@@ -6,15 +6,52 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <vector>
 
 namespace fs = std::filesystem;
 using pcl::sgsoft::Surface;
 
 namespace sgsoft_test {
+
+namespace {
+
+/** The hull renumbered so that vertex i is the spiral's point i, and its faces in a fixed order:
+ * the hull's own vertex order changes from run to run, and with it every sample a test draws. */
+Surface
+inSpiralOrder (const Surface& hull, int n, double radius)
+{
+  if (hull.numVertices () != n)
+    throw std::runtime_error ("test sphere: the hull lost points");
+  std::vector<int> index (static_cast<std::size_t> (n));
+  Surface out = hull;
+  for (int v = 0; v < n; ++v)
+  {
+    // z = 1 - 2 (i + 0.5) / n names the point.
+    const int i = static_cast<int> (std::lround ((1.0 - hull.vertices (v, 2) / radius) * n / 2.0 - 0.5));
+    index[static_cast<std::size_t> (v)] = i;
+    out.vertices.row (i) = hull.vertices.row (v);
+  }
+  std::vector<std::array<int, 3>> faces;
+  for (int f = 0; f < hull.numFaces (); ++f)
+  {
+    std::array<int, 3> t{index[static_cast<std::size_t> (hull.faces (f, 0))], index[static_cast<std::size_t> (hull.faces (f, 1))],
+                         index[static_cast<std::size_t> (hull.faces (f, 2))]};
+    std::rotate (t.begin (), std::min_element (t.begin (), t.end ()), t.end ()); // same winding
+    faces.push_back (t);
+  }
+  std::sort (faces.begin (), faces.end ());
+  for (std::size_t f = 0; f < faces.size (); ++f)
+    out.faces.row (static_cast<Eigen::Index> (f)) << faces[f][0], faces[f][1], faces[f][2];
+  return out;
+}
+
+} // namespace
 
 Surface
 makeSphere (int n, double radius)
@@ -29,7 +66,7 @@ makeSphere (int n, double radius)
   }
   pcl::sgsoft::CgalMesh hull;
   CGAL::convex_hull_3 (points.begin (), points.end (), hull);
-  return pcl::sgsoft::fromCgalMesh (hull, "test sphere");
+  return inSpiralOrder (pcl::sgsoft::fromCgalMesh (hull, "test sphere"), n, radius);
 }
 
 Surface

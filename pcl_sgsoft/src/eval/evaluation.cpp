@@ -281,7 +281,8 @@ candidateErrors (const DenseMap& map, const DistanceMatrix& distances, double sq
   auto other = map.others.begin ();
   for (int c = 0; c < 3; ++c)
   {
-    const auto& candidate = c == static_cast<int> (map.choice) ? map.source_to_target : *other++;
+    const auto& decided = map.repaired ? map.unrepaired : map.source_to_target;
+    const auto& candidate = c == static_cast<int> (map.choice) ? decided : *other++;
     out.push_back (mean (geodesicErrors (distances, sqrt_area, candidate, lines.source, lines.target)));
   }
   return out;
@@ -297,7 +298,7 @@ printProgress (const PairResult& r, const std::string& method, bool refined, std
   if (refined)
     line << "  raw " << 100.0 * r.raw_mean_error;
   line << (r.choice == MapChoice::Mirrored ? "  (mirror chosen)" : "")
-       << (r.choice == MapChoice::Combined ? "  (combined chosen)" : "") << (r.flipped ? "  (flipped)" : "") << "  ETA "
+       << (r.choice == MapChoice::Combined ? "  (combined chosen)" : "") << (r.repaired ? "  (repaired)" : "") << (r.flipped ? "  (flipped)" : "") << "  ETA "
        << formatEta (elapsed / static_cast<double> (done) * static_cast<double> (total - done));
   std::cerr << line.str () << "\n";
 }
@@ -318,6 +319,7 @@ summarise (DatasetResult& result, const std::vector<double>& errors, const std::
     seconds.push_back (r.seconds);
     result.mirrored_pairs += r.choice == MapChoice::Mirrored ? 1 : 0;
     result.combined_pairs += r.choice == MapChoice::Combined ? 1 : 0;
+    result.repaired_pairs += r.repaired ? 1 : 0;
     if (r.sym_mean_error >= 0)
     {
       ++with_sym;
@@ -392,6 +394,17 @@ evaluate (const DescriptorMethod& method, const BenchmarkDataset& dataset, const
     r.choice = map.choice;
     if (map.tried_alternative)
       r.candidate_mean_errors = candidateErrors (map, *target_distances, target_sqrt_area, lines);
+    r.repaired = map.repaired;
+    if (map.repaired)
+      r.unrepaired_mean_error = mean (geodesicErrors (*target_distances, target_sqrt_area, map.unrepaired, lines.source, lines.target));
+    for (const auto& w : map.weighed)
+      r.weighed.push_back ({mean (geodesicErrors (*target_distances, target_sqrt_area, w.map, lines.source, lines.target)),
+                            w.distortion, w.orientation});
+    if (map.consistency_checked)
+    {
+      r.distortion_before = map.distortion_before;
+      r.distortion = map.distortion;
+    }
     if (!src.sym_gt.empty ())
       scoreFlip (*target_distances, target_sqrt_area, map.source_to_target, src, tgt, r);
     if (!options.save_maps_dir.empty ())

@@ -46,6 +46,7 @@ writeJsonReport (const std::string& path, const std::vector<DatasetResult>& resu
     j["raw_median_error_x100"] = 100.0 * r.raw_median_error;
     j["mirrored_pairs"] = r.mirrored_pairs;
     j["combined_pairs"] = r.combined_pairs;
+    j["repaired_pairs"] = r.repaired_pairs;
     j["flip_rate"] = r.flip_rate >= 0 ? nlohmann::json (r.flip_rate) : nlohmann::json (nullptr);
     j["median_seconds_per_pair"] = r.median_seconds;
     j["mean_seconds_per_pair"] = r.mean_seconds;
@@ -64,6 +65,11 @@ writeJsonReport (const std::string& path, const std::vector<DatasetResult>& resu
                            {"tried_alternative", p.tried_alternative},
                            {"choice", p.choice == MapChoice::Direct ? "direct" : p.choice == MapChoice::Mirrored ? "mirrored" : "combined"},
                            {"candidate_mean_errors", p.candidate_mean_errors},
+                           {"repaired", p.repaired},
+                           {"unrepaired_mean_error", p.repaired ? nlohmann::json (p.unrepaired_mean_error) : nlohmann::json (nullptr)},
+                           {"distortion_before", p.distortion_before >= 0 ? nlohmann::json (p.distortion_before) : nlohmann::json (nullptr)},
+                           {"weighed", p.weighed},
+                           {"distortion", p.distortion >= 0 ? nlohmann::json (p.distortion) : nlohmann::json (nullptr)},
                            {"seconds", p.seconds}});
     j["per_pair"] = per_pair;
     doc["results"].push_back (j);

@@ -1,4 +1,5 @@
 #include <pcl_sgsoft/registration/dense_map.h>
+#include <pcl_sgsoft/registration/map_consistency.h>
 #include <pcl_sgsoft/registration/map_orientation.h>
 
 #include "../blas_threads.h"
@@ -77,36 +78,25 @@ combinedByRegion (const DescribedShape& source, const DescribedShape& target, co
   return out;
 }
 
-} // namespace
-
-DenseMap
-denseMap (const DescribedShape& source, const DescribedShape& target, const DenseMapOptions& o,
-          const MirroredDescriptors& mirrored)
+/** The left-right decision (dense_map.h) on \a out's refined map. */
+void
+decideLeftRight (const DescribedShape& source, const DescribedShape& target, const DenseMapOptions& o,
+                 const MirroredDescriptors& mirrored, ZoomOutCells& target_cells, DenseMap& out)
 {
-  const ScopedSearchThreads threads; // once for all the searches below
-  DenseMap out;
-  auto t = Clock::now ();
-  out.raw = initialMap (source.descriptors, target.descriptors, o);
-  out.seconds_search = secondsSince (t);
-  t = Clock::now ();
-  ZoomOutCells target_cells; // made by the first refinement, reused by the candidates'
-  out.source_to_target = refined (source, target, out.raw, o, source.descriptors, target_cells, &out.basis_size);
-  out.seconds_refine = secondsSince (t);
   if (!source.surface || !target.surface || !o.left_right || !mirrored)
-    return out;
-  t = Clock::now ();
+    return;
   struct Timer
   {
     DenseMap& out;
     Clock::time_point start;
     ~Timer () { out.seconds_decision = secondsSince (start); }
-  } timer{out, t};
+  } timer{out, Clock::now ()};
   out.orientation = out.direct_orientation = mapOrientation (*source.surface, *target.surface, out.source_to_target).score ();
   if (o.min_orientation < 1.0 && out.orientation >= o.min_orientation)
-    return out;
+    return;
   const DescriptorMatrix mirror = mirrored ();
   if (mirror.rows () != source.descriptors.rows () || source.basis.vectors.rows () != source.descriptors.rows ())
-    return out; // no mirrored descriptors or no basis to be had: keep the map
+    return; // no mirrored descriptors or no basis to be had: keep the map
   out.tried_alternative = true;
 
   std::vector<int> flipped =
@@ -137,6 +127,83 @@ denseMap (const DescribedShape& source, const DescribedShape& target, const Dens
       out.source_to_target = std::move (*candidates[c]);
     else
       out.others.push_back (std::move (*candidates[c]));
+}
+
+/** The anchor check (map_consistency.h) of \a out's map and, when anchors disagree, its repair,
+ * refined like the others; the repair is kept when its anchors disagree less. */
+void
+checkConsistency (const DescribedShape& source, const DescribedShape& target, const DenseMapOptions& o,
+                  ZoomOutCells& target_cells, DenseMap& out)
+{
+  if (!o.consistency.enabled || !o.refine || !source.surface || !target.surface ||
+      source.basis.vectors.rows () != source.descriptors.rows () || o.metric != DescriptorMetric::Cosine)
+    return;
+  const auto t = Clock::now ();
+  const MapConsistency consistency (*source.surface, *target.surface, o.consistency);
+  const AnchorCheck before = consistency.check (out.source_to_target);
+  out.consistency_checked = true;
+  out.distortion = out.distortion_before = before.mean_distortion;
+  if (before.allConsistent () || before.mean_distortion < o.consistency.repair_above)
+  {
+    out.seconds_consistency = secondsSince (t);
+    return;
+  }
+  out.repair_tried = true;
+  const auto orientation = [&] (const std::vector<int>& m) {
+    return mapOrientation (*source.surface, *target.surface, m).score ();
+  };
+  out.weighed.push_back ({out.source_to_target, before.mean_distortion, orientation (out.source_to_target)});
+  const std::vector<int> rows = zoomOutSourceSample (static_cast<int> (source.descriptors.rows ()), o.zoomout);
+  for (const std::vector<int>* group : {&before.consistent, &before.second_group})
+  {
+    if (group->size () < 4)
+      continue;
+    std::vector<int> repaired = refined (
+        source, target, consistency.repairedMatches (before, *group, source.descriptors, target.descriptors, rows), o,
+        source.descriptors, target_cells);
+    const double d = consistency.check (repaired).mean_distortion;
+    const double r = orientation (repaired);
+    out.weighed.push_back ({std::move (repaired), d, r});
+  }
+  // Choice rule (ConsistencyOptions::orientation_margin): the least distorted of the maps whose
+  // orientation score is within the margin of the best.
+  double best_orientation = -2.0;
+  for (const auto& w : out.weighed)
+    best_orientation = std::max (best_orientation, w.orientation);
+  std::size_t chosen = 0;
+  for (std::size_t k = 0; k < out.weighed.size (); ++k)
+    if (out.weighed[k].orientation >= best_orientation - o.consistency.orientation_margin &&
+        (out.weighed[chosen].orientation < best_orientation - o.consistency.orientation_margin ||
+         out.weighed[k].distortion < out.weighed[chosen].distortion))
+      chosen = k;
+  if (chosen > 0)
+  {
+    out.repaired = true;
+    out.distortion = out.weighed[chosen].distortion;
+    out.orientation = out.weighed[chosen].orientation;
+    out.unrepaired = std::move (out.source_to_target);
+    out.source_to_target = out.weighed[chosen].map;
+  }
+  out.seconds_consistency = secondsSince (t);
+}
+
+} // namespace
+
+DenseMap
+denseMap (const DescribedShape& source, const DescribedShape& target, const DenseMapOptions& o,
+          const MirroredDescriptors& mirrored)
+{
+  const ScopedSearchThreads threads; // once for all the searches below
+  DenseMap out;
+  auto t = Clock::now ();
+  out.raw = initialMap (source.descriptors, target.descriptors, o);
+  out.seconds_search = secondsSince (t);
+  t = Clock::now ();
+  ZoomOutCells target_cells; // made by the first refinement, reused by the candidates'
+  out.source_to_target = refined (source, target, out.raw, o, source.descriptors, target_cells, &out.basis_size);
+  out.seconds_refine = secondsSince (t);
+  decideLeftRight (source, target, o, mirrored, target_cells, out);
+  checkConsistency (source, target, o, target_cells, out);
   return out;
 }
 

@@ -9,6 +9,7 @@
 #include <pcl_sgsoft/registration/dense_map.h>
 #include <pcl_sgsoft/synth/virtual_scanner.h>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,11 @@ struct PairResult
   MapChoice choice = MapChoice::Direct; ///< ... and returned this one
   /** When tried: the error of each candidate (direct, mirrored, combined), for studying the decision. */
   std::vector<double> candidate_mean_errors;
+  bool repaired = false;             ///< the anchor check replaced the decided map (DenseMap::repaired)
+  double unrepaired_mean_error = -1; ///< ... whose error this was; -1 when not repaired
+  double distortion_before = -1, distortion = -1; ///< the anchor check's distortions; -1 when not run
+  /** The maps the anchor check weighed (the decided one first): error, distortion, orientation. */
+  std::vector<std::array<double, 3>> weighed;
   double seconds = 0.0;        ///< descriptors of both shapes + matching
 };
 
@@ -74,6 +80,7 @@ struct DatasetResult
   double raw_mean_error = 0.0, raw_median_error = 0.0; ///< the same for the nearest-neighbour maps
   int mirrored_pairs = 0;    ///< pairs for which the left-right decision chose the mirrored map
   int combined_pairs = 0;    ///< ... or the region-by-region combination
+  int repaired_pairs = 0;    ///< pairs whose map the anchor check repaired
   std::vector<double> thresholds, curve;
   double flip_rate = -1;     ///< fraction of pairs flipped; -1 without mirrored ground truth
   double median_seconds = 0.0, mean_seconds = 0.0;

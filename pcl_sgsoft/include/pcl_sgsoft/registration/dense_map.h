@@ -15,11 +15,15 @@
  * \a region_basis eigenfunctions), and that combination is refined again. Of the three, the map
  * with the best orientation score is returned. Maps that already keep orientation well
  * (DenseMapOptions::min_orientation) are returned as they are, without the alternatives.
+ *
+ * Last, the anchor check (map_consistency.h) catches limbs matched to the other side in a way that
+ * keeps orientation, and repairs them.
  */
 #pragma once
 
 #include <pcl_sgsoft/mesh/surface.h>
 #include <pcl_sgsoft/descriptors/descriptor_matching.h>
+#include <pcl_sgsoft/registration/map_consistency.h>
 #include <pcl_sgsoft/registration/spectral_refinement.h>
 
 #include <functional>
@@ -54,6 +58,9 @@ struct DenseMapOptions
    * mirrored network pass and the two extra refinements. */
   double min_orientation = 0.6;
   int region_basis = 30; ///< eigenfunctions that smooth the per-vertex orientation votes
+  /** The anchor check after the decision (map_consistency.h): needs refinement, both surfaces and
+   * cosine descriptors. */
+  ConsistencyOptions consistency;
 };
 
 /** \brief Which candidate the left-right decision returned. */
@@ -81,7 +88,21 @@ struct DenseMap
   /** Eigenfunctions of refinement's last step: ZoomOutOptions::final_size, or fewer when a
    * shape's basis holds fewer (0 without refinement). */
   int basis_size = 0;
-  double seconds_search = 0, seconds_refine = 0, seconds_decision = 0;
+  bool consistency_checked = false; ///< the anchor check ran
+  bool repair_tried = false;        ///< its anchors disagreed, and a repaired map was made
+  bool repaired = false;            ///< ... and returned, because its anchors disagree less
+  double distortion_before = 0.0;   ///< AnchorCheck::mean_distortion of the decided map
+  double distortion = 0.0;          ///< ... of the returned map
+  std::vector<int> unrepaired;      ///< the decided map, when the repair replaced it
+  /** Every map the anchor check weighed (the decided one first), with its distortion and
+   * orientation score, for studying the check. */
+  struct Weighed
+  {
+    std::vector<int> map;
+    double distortion = 0.0, orientation = 0.0;
+  };
+  std::vector<Weighed> weighed;
+  double seconds_search = 0, seconds_refine = 0, seconds_decision = 0, seconds_consistency = 0;
 };
 
 /** \brief Descriptors of the source's mirror image, computed only when the decision needs them. */
