@@ -185,6 +185,27 @@ TEST (GraphGeodesics, DisconnectedCloudIsRejected)
   }
 }
 
+TEST (GraphGeodesics, AlongMeshEdgesFollowsTheEdgesAndLeavesOtherPiecesAtInfinity)
+{
+  // A unit grid: along the edges, the far corner is 4 + 4 steps away, or fewer through the
+  // diagonals the triangles add, and never less than the straight line.
+  const Surface grid = sgsoft_test::makeGrid (5, 5);
+  const Eigen::VectorXd d = GraphGeodesics::alongMeshEdges (grid).distancesFrom (0);
+  EXPECT_DOUBLE_EQ (d[1], 1.0);
+  EXPECT_LE (d[24], 8.0);
+  EXPECT_GE (d[24], std::sqrt (32.0) - 1e-12);
+
+  // The same grid twice, the copies far apart: the other copy is unreachable.
+  Surface two = grid;
+  two.vertices.conservativeResize (50, 3);
+  two.vertices.bottomRows (25) = grid.vertices.rowwise () + Eigen::RowVector3d (100, 0, 0);
+  two.faces.conservativeResize (2 * grid.numFaces (), 3);
+  two.faces.bottomRows (grid.numFaces ()) = grid.faces.array () + 25;
+  const Eigen::VectorXd d2 = GraphGeodesics::alongMeshEdges (two).distancesFrom (0);
+  EXPECT_DOUBLE_EQ (d2[24], d[24]);
+  EXPECT_TRUE (std::isinf (d2[25]));
+}
+
 TEST (GeodesicSolverFactory, PicksHeatForMeshesAndGraphForClouds)
 {
   Surface cloud = sgsoft_test::makeGrid (5, 5);

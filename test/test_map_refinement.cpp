@@ -132,6 +132,26 @@ rowsOf (const DescriptorMatrix& m, const std::vector<int>& rows)
   return out;
 }
 
+/** \a s described by random unit rows (seed \a seed) with a 32-eigenpair basis, and a source
+ * whose descriptors are the target's rows \a source_rows: source vertex i looks like target
+ * vertex source_rows[i]. */
+struct DescribedPair
+{
+  DescribedShape source, target;
+};
+
+DescribedPair
+describedPair (const Surface& s, std::uint64_t seed, const std::vector<int>& source_rows)
+{
+  DescribedPair p;
+  p.target.surface = &s;
+  p.target.descriptors = randomUnitRows (s.numVertices (), 16, seed);
+  p.target.basis = unitAreaEigenpairs (s, 32);
+  p.source = p.target;
+  p.source.descriptors = rowsOf (p.target.descriptors, source_rows);
+  return p;
+}
+
 /** A bumpy shape, a renumbered copy of it, both bases (32 eigenpairs) and the true map with a
  * fraction \a wrong of its matches replaced by random vertices (seeds \a seed and seed + 2). */
 struct PermutedPair
@@ -255,12 +275,7 @@ TEST (DenseMap, LeftRightDecisionUndoesAWholeMirrorSwap)
   // wrong side would give), and mirrored descriptors that send it to itself.
   const Surface s = symmetricEllipsoid (14, 24);
   const std::vector<int> partner = mirrorPartners (s);
-  DescribedShape target;
-  target.surface = &s;
-  target.descriptors = randomUnitRows (s.numVertices (), 16, 3);
-  target.basis = unitAreaEigenpairs (s, 32);
-  DescribedShape source = target;
-  source.descriptors = rowsOf (target.descriptors, partner);
+  const auto [source, target] = describedPair (s, 3, partner);
   const DescriptorMatrix mirrored = target.descriptors;
 
   DenseMapOptions o;
@@ -464,13 +479,7 @@ TEST (DenseMap, AnchorCheckRepairsAHalfMirroredMapOnlyWhenAsked)
   // random, so nothing but distances tells the halves apart after the swap.
   const Surface s = symmetricEllipsoid (14, 24);
   const std::vector<int> partner = mirrorPartners (s);
-  const std::vector<int> half = halfMirrored (s, partner);
-  DescribedShape target;
-  target.surface = &s;
-  target.descriptors = randomUnitRows (s.numVertices (), 16, 7);
-  target.basis = unitAreaEigenpairs (s, 32);
-  DescribedShape source = target;
-  source.descriptors = rowsOf (target.descriptors, half);
+  const auto [source, target] = describedPair (s, 7, halfMirrored (s, partner));
 
   DenseMapOptions o;
   o.zoomout = smallZoomOut ();

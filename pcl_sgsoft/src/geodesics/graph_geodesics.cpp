@@ -56,6 +56,23 @@ GraphGeodesics::GraphGeodesics (const Surface& surface, int k, bool bridge_compo
                         " points unreachable from point 0); increase k or remove outliers");
 }
 
+GraphGeodesics
+GraphGeodesics::alongMeshEdges (const Surface& mesh)
+{
+  GraphGeodesics g;
+  g.adjacency_.assign (static_cast<std::size_t> (mesh.numVertices ()), {});
+  for (int f = 0; f < mesh.numFaces (); ++f)
+    for (int c = 0; c < 3; ++c)
+    {
+      const int a = mesh.faces (f, c), b = mesh.faces (f, (c + 1) % 3);
+      const double w = (mesh.vertices.row (a) - mesh.vertices.row (b)).norm ();
+      // Each interior edge comes from both of its faces; the duplicate costs nothing but a relaxation.
+      g.adjacency_[static_cast<std::size_t> (a)].emplace_back (b, w);
+      g.adjacency_[static_cast<std::size_t> (b)].emplace_back (a, w);
+    }
+  return g;
+}
+
 void
 GraphGeodesics::bridgeComponents (const Surface& surface)
 {

@@ -5,10 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <iterator>
 #include <limits>
-#include <queue>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -17,64 +15,13 @@ namespace pcl {
 namespace sgsoft {
 namespace {
 
-/** Shortest paths along a mesh's edges: no short cuts between parts that touch in space (an arm
- * against the side), which a k-NN graph would take. Unreachable vertices are at infinity. */
-class MeshEdgeGeodesics : public GeodesicSolver
-{
-public:
-  explicit MeshEdgeGeodesics (const Surface& surface) : adjacency_ (static_cast<std::size_t> (surface.numVertices ()))
-  {
-    for (int f = 0; f < surface.numFaces (); ++f)
-      for (int c = 0; c < 3; ++c)
-      {
-        const int a = surface.faces (f, c), b = surface.faces (f, (c + 1) % 3);
-        const double w = (surface.vertices.row (a) - surface.vertices.row (b)).norm ();
-        adjacency_[static_cast<std::size_t> (a)].emplace_back (b, w);
-        adjacency_[static_cast<std::size_t> (b)].emplace_back (a, w);
-      }
-  }
-
-  int numVertices () const override { return static_cast<int> (adjacency_.size ()); }
-
-  using GeodesicSolver::distancesFrom;
-  Eigen::VectorXd
-  distancesFrom (const std::vector<int>& sources) const override
-  {
-    checkSources (sources);
-    Eigen::VectorXd dist = Eigen::VectorXd::Constant (numVertices (), std::numeric_limits<double>::infinity ());
-    using Entry = std::pair<double, int>;
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-    for (int s : sources)
-    {
-      dist[s] = 0.0;
-      queue.emplace (0.0, s);
-    }
-    while (!queue.empty ())
-    {
-      const auto [d, u] = queue.top ();
-      queue.pop ();
-      if (d > dist[u])
-        continue;
-      for (const auto& [v, w] : adjacency_[static_cast<std::size_t> (u)])
-        if (d + w < dist[v])
-        {
-          dist[v] = d + w;
-          queue.emplace (dist[v], v);
-        }
-    }
-    return dist;
-  }
-
-private:
-  std::vector<std::vector<std::pair<int, double>>> adjacency_;
-};
-
 std::unique_ptr<GeodesicSolver>
 graphOf (const Surface& surface)
 {
+  // Mesh edges where there are any: a k-NN graph short-cuts between parts that touch in space.
   if (surface.isPointCloud ())
     return std::make_unique<GraphGeodesics> (surface, 10, true);
-  return std::make_unique<MeshEdgeGeodesics> (surface);
+  return std::make_unique<GraphGeodesics> (GraphGeodesics::alongMeshEdges (surface));
 }
 
 /** |a - b| in the shapes' units, 1 (as far off as it gets) when only one side is reachable, and NaN

@@ -29,6 +29,12 @@ class GraphGeodesics : public GeodesicSolver
 public:
   explicit GraphGeodesics (const Surface& surface, int k = 10, bool bridge_components = false);
 
+  /** \brief Shortest paths along a mesh's edges instead (no short cuts between parts that touch
+   * in space, such as an arm against the side, which a k-NN graph takes). A mesh in several
+   * pieces is accepted: vertices another piece cannot reach are at infinity. */
+  static GraphGeodesics
+  alongMeshEdges (const Surface& mesh);
+
   int
   numVertices () const override
   {
@@ -40,6 +46,8 @@ public:
   distancesFrom (const std::vector<int>& sources) const override;
 
 private:
+  GraphGeodesics () = default;
+
   /** Adds the shortest edge from every piece but the largest to the rest, until one piece is left. */
   void
   bridgeComponents (const Surface& surface);
