@@ -93,6 +93,8 @@ TEST (Evaluation, OracleScoresZeroWithoutFlipsAndSavesMaps)
   EXPECT_NEAR (r.mean_error, 0.0, 1e-9);
   EXPECT_EQ (r.flip_rate, 0.0);
   EXPECT_NEAR (r.curve.front (), 1.0, 1e-9);
+  for (const auto& p : r.pairs)
+    EXPECT_EQ (p.facing_away, 0.0) << "every match is its true point, whose normal is its own";
   const auto map = readMap (dir + "/maps/blob1__blob2.map");
   EXPECT_EQ (map.size (), 400u);
   EXPECT_TRUE (fs::exists (dir + "/cache/geodesics")) << "geodesics are cached on disk";

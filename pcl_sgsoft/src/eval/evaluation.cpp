@@ -273,6 +273,23 @@ cachedMirror (ShapeData& src)
   };
 }
 
+/** PairResult::facing_away of \a map over \a lines, with the target's vertex normals. */
+double
+facingAway (const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>& normals, const std::vector<int>& map,
+            const PairLines& lines)
+{
+  if (normals.rows () == 0 || lines.source.empty ())
+    return -1.0;
+  long away = 0;
+  for (std::size_t k = 0; k < lines.source.size (); ++k)
+  {
+    const int matched = map[static_cast<std::size_t> (lines.source[k])];
+    if (matched >= 0 && normals.row (matched).dot (normals.row (lines.target[k])) < 0.0)
+      ++away;
+  }
+  return static_cast<double> (away) / static_cast<double> (lines.source.size ());
+}
+
 /** The error of each candidate of the left-right decision, in MapChoice order. */
 std::vector<double>
 candidateErrors (const DenseMap& map, const DistanceMatrix& distances, double sqrt_area, const PairLines& lines)
@@ -356,6 +373,7 @@ evaluate (const DescriptorMethod& method, const BenchmarkDataset& dataset, const
   int current_target = -1;
   std::shared_ptr<const DistanceMatrix> target_distances;
   double target_sqrt_area = 1.0;
+  Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> target_normals;
   const auto run_start = Clock::now ();
   std::size_t done = 0;
   for (std::size_t i : orderByTarget (pairs))
@@ -371,6 +389,7 @@ evaluate (const DescriptorMethod& method, const BenchmarkDataset& dataset, const
           std::cerr << "  geodesics of " << tgt_info.name << ": " << n << " sources solved\n";
       });
       target_sqrt_area = std::sqrt (totalArea (tgt.surface));
+      target_normals = tgt.surface.isPointCloud () ? decltype (target_normals) () : vertexNormals (tgt.surface);
       current_target = p.target;
     }
     const auto match_start = Clock::now ();
@@ -394,6 +413,7 @@ evaluate (const DescriptorMethod& method, const BenchmarkDataset& dataset, const
     r.choice = map.choice;
     if (map.tried_alternative)
       r.candidate_mean_errors = candidateErrors (map, *target_distances, target_sqrt_area, lines);
+    r.facing_away = facingAway (target_normals, map.source_to_target, lines);
     r.repaired = map.repaired;
     if (map.repaired)
       r.unrepaired_mean_error = mean (geodesicErrors (*target_distances, target_sqrt_area, map.unrepaired, lines.source, lines.target));

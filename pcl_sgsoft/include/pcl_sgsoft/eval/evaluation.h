@@ -62,6 +62,10 @@ struct PairResult
   MapChoice choice = MapChoice::Direct; ///< ... and returned this one
   /** When tried: the error of each candidate (direct, mirrored, combined), for studying the decision. */
   std::vector<double> candidate_mean_errors;
+  /** Fraction of the scored points whose match lies where the target's surface faces away from
+   * the true point's (vertex normals at an angle above 90 degrees): a front matched onto a back;
+   * -1 when the target has no faces. Left-right swaps keep it low, front-back confusions raise it. */
+  double facing_away = -1;
   bool repaired = false;             ///< the anchor check replaced the decided map (DenseMap::repaired)
   double unrepaired_mean_error = -1; ///< ... whose error this was; -1 when not repaired
   double distortion_before = -1, distortion = -1; ///< the anchor check's distortions; -1 when not run
