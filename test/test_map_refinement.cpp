@@ -491,7 +491,7 @@ TEST (DenseMap, AnchorCheckRepairsAHalfMirroredMapOnlyWhenAsked)
   o.consistency.repair_above = 0.0;
   const DenseMap checked = denseMap (source, target, o);
   ASSERT_TRUE (checked.consistency_checked);
-  ASSERT_TRUE (checked.repair_tried);
+  ASSERT_FALSE (checked.weighed.empty ()) << "repairs made";
   EXPECT_LE (checked.distortion, checked.distortion_before);
   ASSERT_GE (checked.weighed.size (), 2u);
   if (checked.repaired)

@@ -78,13 +78,14 @@ combinedByRegion (const DescribedShape& source, const DescribedShape& target, co
   return out;
 }
 
-/** The left-right decision (dense_map.h) on \a out's refined map. */
-void
+/** The left-right decision (dense_map.h) on \a out's refined map. Returns whether it scored the
+ * orientation of the map it leaves in \a out (DenseMap::orientation). */
+bool
 decideLeftRight (const DescribedShape& source, const DescribedShape& target, const DenseMapOptions& o,
                  const MirroredDescriptors& mirrored, ZoomOutCells& target_cells, DenseMap& out)
 {
   if (!source.surface || !target.surface || !o.left_right || !mirrored)
-    return;
+    return false;
   struct Timer
   {
     DenseMap& out;
@@ -93,10 +94,10 @@ decideLeftRight (const DescribedShape& source, const DescribedShape& target, con
   } timer{out, Clock::now ()};
   out.orientation = out.direct_orientation = mapOrientation (*source.surface, *target.surface, out.source_to_target).score ();
   if (o.min_orientation < 1.0 && out.orientation >= o.min_orientation)
-    return;
+    return true;
   const DescriptorMatrix mirror = mirrored ();
   if (mirror.rows () != source.descriptors.rows () || source.basis.vectors.rows () != source.descriptors.rows ())
-    return; // no mirrored descriptors or no basis to be had: keep the map
+    return true; // no mirrored descriptors or no basis to be had: keep the map
   out.tried_alternative = true;
 
   std::vector<int> flipped =
@@ -127,13 +128,15 @@ decideLeftRight (const DescribedShape& source, const DescribedShape& target, con
       out.source_to_target = std::move (*candidates[c]);
     else
       out.others.push_back (std::move (*candidates[c]));
+  return true;
 }
 
 /** The anchor check (map_consistency.h) of \a out's map and, when anchors disagree, its repair,
- * refined like the others; the repair is kept when its anchors disagree less. */
+ * refined like the others; the repair is kept when its anchors disagree less. \a orientation_known:
+ * DenseMap::orientation already scores \a out's map (the decision ran). */
 void
 checkConsistency (const DescribedShape& source, const DescribedShape& target, const DenseMapOptions& o,
-                  ZoomOutCells& target_cells, DenseMap& out)
+                  ZoomOutCells& target_cells, bool orientation_known, DenseMap& out)
 {
   if (!o.consistency.enabled || !o.refine || !source.surface || !target.surface ||
       source.basis.vectors.rows () != source.descriptors.rows () || o.metric != DescriptorMetric::Cosine)
@@ -148,11 +151,11 @@ checkConsistency (const DescribedShape& source, const DescribedShape& target, co
     out.seconds_consistency = secondsSince (t);
     return;
   }
-  out.repair_tried = true;
   const auto orientation = [&] (const std::vector<int>& m) {
     return mapOrientation (*source.surface, *target.surface, m).score ();
   };
-  out.weighed.push_back ({out.source_to_target, before.mean_distortion, orientation (out.source_to_target)});
+  out.weighed.push_back ({out.source_to_target, before.mean_distortion,
+                          orientation_known ? out.orientation : orientation (out.source_to_target)});
   const std::vector<int> rows = zoomOutSourceSample (static_cast<int> (source.descriptors.rows ()), o.zoomout);
   for (const std::vector<int>* group : {&before.consistent, &before.second_group})
   {
@@ -202,8 +205,8 @@ denseMap (const DescribedShape& source, const DescribedShape& target, const Dens
   ZoomOutCells target_cells; // made by the first refinement, reused by the candidates'
   out.source_to_target = refined (source, target, out.raw, o, source.descriptors, target_cells, &out.basis_size);
   out.seconds_refine = secondsSince (t);
-  decideLeftRight (source, target, o, mirrored, target_cells, out);
-  checkConsistency (source, target, o, target_cells, out);
+  const bool orientation_known = decideLeftRight (source, target, o, mirrored, target_cells, out);
+  checkConsistency (source, target, o, target_cells, orientation_known, out);
   return out;
 }
 

@@ -118,7 +118,6 @@ MapConsistency::check (const std::vector<int>& map) const
                                  std::to_string (source_graph_->numVertices ()) + " source vertices");
   const int a = static_cast<int> (anchors_.size ());
   AnchorCheck out;
-  out.anchors = anchors_;
   out.target_fields.resize (a, target_graph_->numVertices ());
   for (int i = 0; i < a; ++i)
   {
@@ -147,8 +146,6 @@ MapConsistency::check (const std::vector<int>& map) const
   std::vector<int> all (static_cast<std::size_t> (a));
   for (int i = 0; i < a; ++i)
     all[static_cast<std::size_t> (i)] = i;
-  for (int i = 0; i < a; ++i)
-    out.distortion.push_back (meanOver (e, i, all));
   out.consistent = consistentGroup (e, all, options_.max_anchor_distortion);
   std::vector<int> rest;
   std::set_difference (all.begin (), all.end (), out.consistent.begin (), out.consistent.end (), std::back_inserter (rest));

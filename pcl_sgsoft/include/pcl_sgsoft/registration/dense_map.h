@@ -89,13 +89,12 @@ struct DenseMap
    * shape's basis holds fewer (0 without refinement). */
   int basis_size = 0;
   bool consistency_checked = false; ///< the anchor check ran
-  bool repair_tried = false;        ///< its anchors disagreed, and a repaired map was made
   bool repaired = false;            ///< ... and returned, because its anchors disagree less
   double distortion_before = 0.0;   ///< AnchorCheck::mean_distortion of the decided map
   double distortion = 0.0;          ///< ... of the returned map
   std::vector<int> unrepaired;      ///< the decided map, when the repair replaced it
   /** Every map the anchor check weighed (the decided one first), with its distortion and
-   * orientation score, for studying the check. */
+   * orientation score, for studying the check; empty when no repair was made. */
   struct Weighed
   {
     std::vector<int> map;

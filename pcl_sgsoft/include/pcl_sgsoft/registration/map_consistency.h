@@ -49,15 +49,13 @@ struct ConsistencyOptions
 /** \brief How well a map keeps the anchors' distances. */
 struct AnchorCheck
 {
-  std::vector<int> anchors;        ///< source vertices
-  std::vector<double> distortion;  ///< per anchor, mean over the other anchors
-  std::vector<int> consistent;     ///< positions in \a anchors of the largest consistent group
+  std::vector<int> consistent;     ///< the largest consistent group: positions among the anchors, ascending
   /** The same for the others, when at least 4 of them agree among themselves: a map that swaps a
    * whole half of the body has two groups, and which one is right takes orientation to tell. */
   std::vector<int> second_group;
   double mean_distortion = 0.0;    ///< over all anchor pairs
   DistanceMatrix target_fields;    ///< distances on the target from each anchor's image
-  bool allConsistent () const { return consistent.size () == anchors.size (); }
+  bool allConsistent () const { return consistent.size () == static_cast<std::size_t> (target_fields.rows ()); }
 };
 
 /** \brief Geodesic graphs of two shapes (mesh edges, or a k-NN graph of a cloud) and the source's
