@@ -3,7 +3,8 @@
 // model (OUT/model.sgsoft) and checkpoints (OUT/checkpoints) under one folder.
 // A killed run resumes from its checkpoint directory when started again with the same command.
 // A configuration with "stages" (see loadTrainStages()) runs its curriculum in one command: each
-// stage in CHECKPOINTS/stageK, starting from the stage before; finished stages are skipped on a rerun.
+// stage in CHECKPOINTS/stageK, starting from the stage before; finished stages are skipped on a rerun,
+// so a stage appended to a finished curriculum trains alone, from the model the last stage wrote.
 // sgsoft_train CONFIG.json --validate MODEL.sgsoft [--per-shape OUT.tsv]: the validation error of a
 // model file on the run's held-back training material (and each validation shape's, as name<TAB>error x100).
 // sgsoft_train --upgrade-model OLD.sgsoft NEW.sgsoft: rewrites a model file of the LibTorch
@@ -18,6 +19,7 @@
 
 #include <pcl/console/print.h>
 
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 
@@ -55,6 +57,26 @@ validate (pcl::sgsoft::TrainConfig config, const std::string& model_path, const 
     });
   }
   std::cout << "validation error x100 " << 100.0 * error << " (" << model_path << ")\n";
+}
+
+/** A finished stage whose model file is gone: a stage appended to a finished curriculum finds
+ * the stage before it written as the curriculum's output (it was the last one then), and its
+ * marker names that file. The model is copied back so that the next stage can start from it. */
+void
+recoverStageModel (const std::string& marker, const std::string& stage_output)
+{
+  namespace fs = std::filesystem;
+  if (fs::exists (stage_output))
+    return;
+  std::string written;
+  std::getline (std::ifstream (marker), written);
+  if (written.empty () || !fs::exists (written))
+    throw std::runtime_error (marker + ": the stage finished, but its model " + stage_output +
+                              " is missing and the marker names no file that exists (" +
+                              (written.empty () ? std::string ("none") : written) + "); rerun with --restart");
+  fs::create_directories (fs::path (stage_output).parent_path ());
+  pcl::sgsoft::writeFileAtomically (stage_output, [&] (std::ostream& out) { out << std::ifstream (written, std::ios::binary).rdbuf (); });
+  std::cout << "  its model was written as " << written << " (the last stage then); copied to " << stage_output << "\n";
 }
 
 } // namespace
@@ -136,6 +158,7 @@ main (int argc, char** argv)
         {
           std::cout << stages[k].name << " (" << k + 1 << "/" << stages.size () << "): finished before, " << config.output
                     << "\n";
+          recoverStageModel (done, config.output);
           continue;
         }
         std::cout << stages[k].name << " (" << k + 1 << "/" << stages.size () << "): " << config.steps << " steps\n";

@@ -362,6 +362,46 @@ TEST (SyntheticSet, ScanKindsAreAnchoredPointClouds)
   }
 }
 
+TEST (SyntheticSet, FurtherScansJoinASetWithoutChangingItsVariants)
+{
+  SyntheticSetOptions o;
+  o.makehuman_dir = SGSOFT_TEST_MAKEHUMAN_DIR;
+  o.directory = sgsoft_test::freshDirectory ("synthetic_further_scans");
+  o.bodies = 1;
+  o.variants = 2; // remeshing, decimation
+  o.template_vertices = 1500;
+  const auto before = buildSyntheticSet (o);
+  ASSERT_EQ (before.size (), 2u);
+  const auto written = std::filesystem::last_write_time (before[1].mesh_path);
+
+  o.scan_variants = 2;
+  o.scans.all_round = 1.0; // every further scan from three or four sensors
+  const auto files = buildSyntheticSet (o);
+  ASSERT_EQ (files.size (), 4u);
+  EXPECT_EQ (files[1].mesh_path, before[1].mesh_path);
+  EXPECT_EQ (std::filesystem::last_write_time (files[1].mesh_path), written); // not rebuilt
+  const HumanTemplate t = loadHumanTemplate (o.directory);
+  for (std::size_t k : {2u, 3u})
+  {
+    SCOPED_TRACE (files[k].name);
+    EXPECT_NE (files[k].name.find ("_s0"), std::string::npos);
+    const Surface scan = loadSurface (files[k].mesh_path);
+    EXPECT_TRUE (scan.isPointCloud ());
+    std::ifstream in (files[k].anchors_path);
+    std::vector<int> anchors;
+    for (int a; in >> a;)
+      anchors.push_back (a);
+    ASSERT_EQ (static_cast<int> (anchors.size ()), scan.numVertices ());
+    // Sensors all round see most of the body: more distinct template vertices than one side holds.
+    std::vector<int> seen = anchors;
+    std::sort (seen.begin (), seen.end ());
+    seen.erase (std::unique (seen.begin (), seen.end ()), seen.end ());
+    EXPECT_GT (static_cast<double> (seen.size ()), 0.6 * t.surface.numVertices ());
+    for (int a : anchors)
+      ASSERT_TRUE (a >= 0 && a < t.surface.numVertices ());
+  }
+}
+
 TEST (SyntheticSet, BuildsResumablyWithAnchorsForEveryVertex)
 {
   SyntheticSetOptions o;

@@ -17,3 +17,8 @@ target_link_libraries(scan_pieces PRIVATE pcl_sgsoft ${PCL_KDTREE_LIBRARIES})
 # the whole shape gives the same points, and the scan's map onto the whole mesh scored.
 add_executable(scan_oracle scan_oracle.cpp)
 target_link_libraries(scan_oracle PRIVATE pcl_sgsoft)
+
+# Whether a one-view scan matches better onto virtual one-view scans of the target (8 headings)
+# than onto the whole target, and whether descriptor scores pick the right view.
+add_executable(view_probe view_probe.cpp)
+target_link_libraries(view_probe PRIVATE pcl_sgsoft)

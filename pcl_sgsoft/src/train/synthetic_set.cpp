@@ -68,6 +68,18 @@ checkSetVariety (const fs::path& dir, const std::string& variety)
                               variety + " ones (use another set_dir)");
 }
 
+/** A virtual scan of \a body as an anchored cloud. */
+AnchoredSurface
+scanOf (const AnchoredSurface& body, std::mt19937_64& rng, const TrainingScanOptions& options = TrainingScanOptions ())
+{
+  const VirtualScan scan = randomTrainingScan (body.surface, rng, options);
+  AnchoredSurface out;
+  out.surface = scan.surface;
+  for (int v : scan.source_vertex)
+    out.anchors.push_back (body.anchors[static_cast<std::size_t> (v)]);
+  return out;
+}
+
 AnchoredSurface
 makeVariant (const AnchoredSurface& body, int k, std::mt19937_64& rng)
 {
@@ -111,15 +123,7 @@ makeVariant (const AnchoredSurface& body, int k, std::mt19937_64& rng)
     return remeshGraded (body, edge, ratio, rng);
   }
   // What a depth sensor sees (added after the first fourteen kinds): one or two views.
-  default:
-  {
-    const VirtualScan scan = randomTrainingScan (body.surface, rng);
-    AnchoredSurface out;
-    out.surface = scan.surface;
-    for (int v : scan.source_vertex)
-      out.anchors.push_back (body.anchors[static_cast<std::size_t> (v)]);
-    return out;
-  }
+  default: return scanOf (body, rng);
   }
 }
 
@@ -201,11 +205,14 @@ buildSyntheticSet (const SyntheticSetOptions& o, const ShapeInputOptions* input_
     const HumanPose pose = sampler.pose (rng);
     bool have_body = false;
     AnchoredSurface body;
-    for (int k = 0; k < o.variants; ++k)
+    for (int k = 0; k < o.variants + o.scan_variants; ++k)
     {
+      // Variants, then the further scans (their own names and seeds, after every variant's).
+      const bool further_scan = k >= o.variants;
       char name[64];
-      std::snprintf (name, sizeof name, "body%04d_v%02d", b, k);
-      const bool cloud = isCloudKind (k);
+      std::snprintf (name, sizeof name, further_scan ? "body%04d_s%02d" : "body%04d_v%02d", b,
+                     further_scan ? k - o.variants : k);
+      const bool cloud = further_scan || isCloudKind (k);
       SyntheticShapeFile f;
       f.name = name;
       f.mesh_path = (dir / "shapes" / (std::string (name) + (cloud ? ".ply" : ".off"))).string ();
@@ -221,11 +228,13 @@ buildSyntheticSet (const SyntheticSetOptions& o, const ShapeInputOptions* input_
           have_body = true;
         }
         // Seeded by (set seed, body, variant, attempt) only, so a resumed build makes the same files.
-        std::mt19937_64 variant_rng (((o.seed * 1000003ull + static_cast<std::uint64_t> (b)) * 1000033ull +
-                                      static_cast<std::uint64_t> (k)) * 31ull + static_cast<std::uint64_t> (attempt));
+        const std::uint64_t slot = further_scan ? 1000ull + static_cast<std::uint64_t> (k - o.variants)
+                                                : static_cast<std::uint64_t> (k);
+        std::mt19937_64 variant_rng (((o.seed * 1000003ull + static_cast<std::uint64_t> (b)) * 1000033ull + slot) * 31ull +
+                                     static_cast<std::uint64_t> (attempt));
         try
         {
-          AnchoredSurface v = makeVariant (body, k, variant_rng);
+          AnchoredSurface v = further_scan ? scanOf (body, variant_rng, o.scans) : makeVariant (body, k, variant_rng);
           for (int& a : v.anchors) // body vertex -> template vertex
             a = tmpl.template_of_body[static_cast<std::size_t> (a)];
           if (cloud)

@@ -150,6 +150,8 @@ readSyntheticSet (Reader& r, const nlohmann::json& o, SyntheticSetOptions& set)
   r.get (o, "template_vertices", set.template_vertices);
   r.get (o, "set_seed", set.seed);
   r.get (o, "body_variety", set.body_variety);
+  r.get (o, "scan_variants", set.scan_variants);
+  r.get (o, "scan_all_round", set.scans.all_round);
   bodyVarietyFromName (set.body_variety); // refuses an unknown name while the configuration is read
 }
 

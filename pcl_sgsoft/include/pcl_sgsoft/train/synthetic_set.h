@@ -27,6 +27,11 @@ struct SyntheticSetOptions
   /** Shapes and poses of the bodies: "narrow" (the shipped models' sets, the default so that
    * existing configurations rebuild the same files) or "wide" (see BodyVariety). */
   std::string body_variety = "narrow";
+  /** Further virtual scans of each body beyond its variants (named bodyNNNN_sKK, so the
+   * variants' files stay as they are): what one-sided input training needs more of than the
+   * two scans among the sixteen variant kinds. 0 = none. */
+  int scan_variants = 0;
+  TrainingScanOptions scans; ///< how many sensors those further scans use
 };
 
 /** \brief What variant \a k of a body is. Variants cycle through sixteen kinds: isotropic
