@@ -29,7 +29,8 @@ struct SyntheticSetOptions
   std::string body_variety = "narrow";
   /** Further virtual scans of each body beyond its variants (named bodyNNNN_sKK, so the
    * variants' files stay as they are): what one-sided input training needs more of than the
-   * two scans among the sixteen variant kinds. 0 = none. */
+   * two scans among the sixteen variant kinds. 0 = none. Like every file of the set they are
+   * kept once built: other \a scans settings need another set directory. */
   int scan_variants = 0;
   TrainingScanOptions scans; ///< how many sensors those further scans use
 };
