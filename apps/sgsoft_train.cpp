@@ -60,23 +60,23 @@ validate (pcl::sgsoft::TrainConfig config, const std::string& model_path, const 
 }
 
 /** A finished stage whose model file is gone: a stage appended to a finished curriculum finds
- * the stage before it written as the curriculum's output (it was the last one then), and its
- * marker names that file. The model is copied back so that the next stage can start from it. */
+ * the stage before it written as the curriculum's output (it was the last one then), a file a
+ * later stage may since have replaced. The stage's own checkpoint folder still holds its last
+ * step's network (latest.sgsoft, the same weights), which is copied back so that the next stage
+ * can start from it. */
 void
-recoverStageModel (const std::string& marker, const std::string& stage_output)
+recoverStageModel (const std::string& checkpoint_dir, const std::string& stage_output)
 {
   namespace fs = std::filesystem;
   if (fs::exists (stage_output))
     return;
-  std::string written;
-  std::getline (std::ifstream (marker), written);
-  if (written.empty () || !fs::exists (written))
-    throw std::runtime_error (marker + ": the stage finished, but its model " + stage_output +
-                              " is missing and the marker names no file that exists (" +
-                              (written.empty () ? std::string ("none") : written) + "); rerun with --restart");
+  const std::string latest = checkpoint_dir + "/latest.sgsoft";
+  if (!fs::exists (latest))
+    throw std::runtime_error (checkpoint_dir + ": the stage finished, but neither its model " + stage_output + " nor " +
+                              latest + " exists; rerun with --restart");
   fs::create_directories (fs::path (stage_output).parent_path ());
-  pcl::sgsoft::writeFileAtomically (stage_output, [&] (std::ostream& out) { out << std::ifstream (written, std::ios::binary).rdbuf (); });
-  std::cout << "  its model was written as " << written << " (the last stage then); copied to " << stage_output << "\n";
+  pcl::sgsoft::writeFileAtomically (stage_output, [&] (std::ostream& out) { out << std::ifstream (latest, std::ios::binary).rdbuf (); });
+  std::cout << "  its model was the curriculum's output then; " << latest << " copied to " << stage_output << "\n";
 }
 
 } // namespace
@@ -158,7 +158,7 @@ main (int argc, char** argv)
         {
           std::cout << stages[k].name << " (" << k + 1 << "/" << stages.size () << "): finished before, " << config.output
                     << "\n";
-          recoverStageModel (done, config.output);
+          recoverStageModel (config.checkpoint_dir, config.output);
           continue;
         }
         std::cout << stages[k].name << " (" << k + 1 << "/" << stages.size () << "): " << config.steps << " steps\n";

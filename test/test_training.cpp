@@ -205,6 +205,24 @@ TEST (MappedSet, ConfigNeedsEveryFieldAndARegisteredRun)
   }
 }
 
+TEST (MappedSet, FurtherScansAreReadAndBadValuesRefused)
+{
+  const std::string dir = sgsoft_test::freshDirectory ("mapped_scans_config");
+  const auto config = [] (const std::string& scans) {
+    return R"({"output": "m.sgsoft", "checkpoint_dir": "c", "data": {"dataset": "d", "template": "t", "train": ["a"], )"
+           R"("makehuman_onto_template": {"makehuman": "mh", "set_dir": "s", "cache_dir": "k", "template_map": "m.map", "fraction": 0.3, )" +
+           scans + "}}}";
+  };
+  sgsoft_test::writeText (dir + "/ok.json", config (R"("scan_variants": 4, "scan_all_round": 0.25)"));
+  const TrainConfig c = loadTrainConfig (dir + "/ok.json");
+  EXPECT_EQ (c.mapped_set.set.scan_variants, 4);
+  EXPECT_DOUBLE_EQ (c.mapped_set.set.scans.all_round, 0.25);
+  sgsoft_test::writeText (dir + "/negative.json", config (R"("scan_variants": -1)"));
+  EXPECT_THROW (loadTrainConfig (dir + "/negative.json"), std::runtime_error);
+  sgsoft_test::writeText (dir + "/round.json", config (R"("scan_all_round": 1.5)"));
+  EXPECT_THROW (loadTrainConfig (dir + "/round.json"), std::runtime_error);
+}
+
 TEST (Training, ContinuationStartsFromItsModelAndKeepsSnapshots)
 {
   const auto first = smokeConfig (workDirectory () + "/e");

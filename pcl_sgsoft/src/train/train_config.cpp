@@ -152,6 +152,8 @@ readSyntheticSet (Reader& r, const nlohmann::json& o, SyntheticSetOptions& set)
   r.get (o, "body_variety", set.body_variety);
   r.get (o, "scan_variants", set.scan_variants);
   r.get (o, "scan_all_round", set.scans.all_round);
+  if (set.scan_variants < 0 || !(set.scans.all_round >= 0.0 && set.scans.all_round <= 1.0))
+    throw std::runtime_error ("scan_variants must be 0 or more and scan_all_round a probability in [0, 1]");
   bodyVarietyFromName (set.body_variety); // refuses an unknown name while the configuration is read
 }
 
