@@ -8,7 +8,9 @@
 // rotation and a translation of about a third of the body's diagonal. Registered by
 // examples/scan_registration_pipeline.h: SGSoft (both shipped models) + RANSAC + ICP, and FPFH +
 // SampleConsensusPrerejective + ICP. Success: rotation error under 5 degrees and translation
-// error under 2% of the body's bounding-box diagonal. A benchmark program: run by hand.
+// error under 2% of the body's bounding-box diagonal. --from-truth runs only the final ICP, from
+// the true motion (or --start-off degrees off it), on the same pairs: the ceiling of every
+// pipeline. A benchmark program: run by hand.
 #include "../examples/scan_registration_pipeline.h"
 
 #include <pcl_sgsoft/mesh/pcl_conversions.h>
@@ -132,7 +134,12 @@ main (int argc, char** argv)
   app.add_option ("--pairs", pairs, "Scan pairs")->check (CLI::PositiveNumber)->capture_default_str ();
   app.add_option ("--seed", seed, "Views, noise and motions")->capture_default_str ();
   app.add_option ("--leaf", leaf, "Voxel grid both scans are thinned by (x sqrt(area))")->capture_default_str ();
-  bool prerejective = false, verified = false;
+  bool prerejective = false, verified = false, from_truth = false;
+  double start_off = 0;
+  app.add_option ("--start-off", start_off, "With --from-truth: start this many degrees (and a fifth as many % of the diagonal) off");
+  app.add_flag ("--from-truth", from_truth,
+                "Only the final ICP, started from the true motion: where it settles shows whether the ICP itself, "
+                "not the coarse stage, misses");
   app.add_flag ("--sgsoft-verified", verified,
                 "Also SGSoft with RANSAC's best hypotheses checked on the whole scans (registerWithSGSoftVerified)");
   app.add_flag ("--sgsoft-prerejective", prerejective,
@@ -209,6 +216,26 @@ main (int argc, char** argv)
                   << std::setprecision (2) << 100 * trans << "% (" << r.inliers << "/" << r.candidates << ", "
                   << std::setprecision (2) << seconds << " s)" << std::flush;
       };
+      if (from_truth)
+      {
+        scan_registration::Result r;
+        r.found = true;
+        const auto start = std::chrono::steady_clock::now ();
+        // Started from the truth moved by start_off degrees about a random axis and start_off / 5 %
+        // of the diagonal in a random direction (a coarse stage's typical miss).
+        // Its own generator, so that the pairs are those of a run without --from-truth.
+        std::mt19937_64 off_rng (seed + 1000003u * static_cast<std::uint64_t> (p));
+        Eigen::Vector3f axis (gauss (off_rng), gauss (off_rng), gauss (off_rng)),
+            shift (gauss (off_rng), gauss (off_rng), gauss (off_rng));
+        Eigen::Matrix4f off = Eigen::Matrix4f::Identity ();
+        off.topLeftCorner<3, 3> () = Eigen::AngleAxisf (static_cast<float> (start_off * kPi / 180.0), axis.normalized ()).toRotationMatrix ();
+        off.topRightCorner<3, 1> () = shift.normalized () * static_cast<float> (start_off / 500.0 * diagonal);
+        r.motion = scan_registration::icpPolish (source, target, off * truth, scale.icp_distance);
+        r.seconds_icp = scan_registration::secondsSince (start);
+        score ("ICP from the true motion", r);
+        std::cout << std::endl;
+        continue;
+      }
       for (const auto& [method, model] : models)
         score (method, scan_registration::registerWithSGSoft (source, target, model, scale));
       if (verified)

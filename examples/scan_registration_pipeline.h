@@ -16,6 +16,7 @@
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/registration/correspondence_rejection_sample_consensus.h>
+#include <pcl/registration/correspondence_rejection_median_distance.h>
 #include <pcl/registration/icp.h>
 #include <pcl/registration/gicp.h>
 #include <pcl/registration/sample_consensus_prerejective.h>
@@ -75,7 +76,10 @@ thinned (const Cloud::Ptr& cloud, float leaf)
 /** ICP of source onto target from \a start: point-to-point with pairs up to 4 and 2 times, then 1
  * times \a max_distance apart, so that a coarse motion a few degrees off is pulled in, then
  * generalized ICP (plane-to-plane) at \a max_distance, which stops the overlap of two one-sided
- * scans sliding along each other where point-to-point ICP settles 2-5 degrees off. */
+ * scans sliding along each other where point-to-point ICP settles 2-5 degrees off. In the
+ * point-to-point stages pairs more than 3 times the median pair distance apart are dropped: two
+ * scans that overlap by a third leave most points without a partner, and at 4 times the distance
+ * those points pulled even the true motion 1-5 degrees away. */
 inline Eigen::Matrix4f
 icpPolish (const Cloud::Ptr& source, const Cloud::Ptr& target, const Eigen::Matrix4f& start, float max_distance)
 {
@@ -83,6 +87,9 @@ icpPolish (const Cloud::Ptr& source, const Cloud::Ptr& target, const Eigen::Matr
   icp.setInputSource (source);
   icp.setInputTarget (target);
   icp.setMaximumIterations (50);
+  auto far_pairs = pcl::make_shared<pcl::registration::CorrespondenceRejectorMedianDistance> ();
+  far_pairs->setMedianFactor (3.0);
+  icp.addCorrespondenceRejector (far_pairs);
   Eigen::Matrix4f motion = start;
   Cloud aligned;
   for (const float factor : {4.0f, 2.0f, 1.0f})

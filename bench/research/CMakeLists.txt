@@ -22,3 +22,8 @@ target_link_libraries(scan_oracle PRIVATE pcl_sgsoft)
 # than onto the whole target, and whether descriptor scores pick the right view.
 add_executable(view_probe view_probe.cpp)
 target_link_libraries(view_probe PRIVATE pcl_sgsoft)
+
+# What kind of error a one-view scan's map makes: right, mirrored, matched onto the other face, or
+# elsewhere, per pair.
+add_executable(scan_sides scan_sides.cpp)
+target_link_libraries(scan_sides PRIVATE pcl_sgsoft)
