@@ -104,6 +104,11 @@ main (int argc, char** argv)
                   "(1,2,4) runs each in turn")
       ->delimiter (',')
       ->check (CLI::Range (1, 16));
+  app.add_option ("--scan-heading", options.scan_heading_degrees,
+                  "Partial mode: turn every view by this many degrees about the vertical axis (0: the first view "
+                  "looks at the front; 90, 180, 270 give other scans of the same shapes)")
+      ->check (CLI::Range (-360.0, 360.0))
+      ->capture_default_str ();
   app.add_flag ("--quiet", quiet, "No progress lines");
   const std::string group = "Map refinement (every report also gives the raw maps' figures)";
   bool raw = false;

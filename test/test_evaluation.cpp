@@ -6,11 +6,13 @@
 #include <pcl_sgsoft/eval/pcl_baselines.h>
 #include <pcl_sgsoft/eval/report.h>
 #include <pcl_sgsoft/mesh/surface_properties.h>
+#include <pcl_sgsoft/synth/virtual_scanner.h>
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 namespace fs = std::filesystem;
 using namespace pcl::sgsoft;
@@ -140,6 +142,34 @@ TEST (Evaluation, PartialModeScoresWhatTheScanSaw)
     EXPECT_LT (one.pairs[i].points, whole.pairs[i].points) << "one view sees part of the shape";
     EXPECT_GT (four.pairs[i].points, one.pairs[i].points) << "four views see more";
   }
+}
+
+TEST (Evaluation, ScanHeadingTurnsThePartialModesViews)
+{
+  // A bumpy sphere: every heading sees another part of it. Which vertices a scan hits does not
+  // depend on the noise, so the front and back scans together hit what the two-view scan hits.
+  const Surface shape = sgsoft_test::makeBumpyShape (40);
+  const auto hit = [&] (int views, double heading) {
+    const VirtualScan scan = benchmarkScan (shape, "bumpy", views, heading);
+    return std::set<int> (scan.source_vertex.begin (), scan.source_vertex.end ());
+  };
+  const std::set<int> front = hit (1, 0.0), back = hit (1, 180.0), side = hit (1, 90.0), both = hit (2, 0.0);
+  std::set<int> front_and_back = front;
+  front_and_back.insert (back.begin (), back.end ());
+  EXPECT_EQ (front_and_back, both);
+  EXPECT_NE (front, back);
+  EXPECT_NE (side, front);
+  EXPECT_EQ (hit (1, 360.0), front);
+
+  const std::string dir = sgsoft_test::freshDirectory ("tiny_heading");
+  sgsoft_test::writeTinyBenchmark (dir + "/data", 2);
+  const auto dataset = BenchmarkDataset::open (dir + "/data");
+  EvaluationOptions o;
+  o.progress = false;
+  o.partial_views = 1;
+  o.scan_heading_degrees = 90.0;
+  const auto turned = evaluate (OracleMethod (), dataset, o);
+  EXPECT_NE (turned.dataset.find ("1-view scans, heading 90"), std::string::npos) << turned.dataset;
 }
 
 TEST (Evaluation, MirroredOracleIsCountedAsFlipped)

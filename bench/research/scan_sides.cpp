@@ -15,6 +15,7 @@
 #include <pcl_sgsoft/synth/virtual_scanner.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
@@ -72,11 +73,13 @@ main (int argc, char** argv)
 {
   if (argc < 4)
   {
-    std::cerr << "usage: scan_sides MODEL DATA_DIR SRC:TGT... (SCAN_ORDERS=K averages K descriptions of each scan)\n";
+    std::cerr << "usage: scan_sides MODEL DATA_DIR SRC:TGT... (SCAN_ORDERS=K averages K descriptions of each scan; VISIBLE_HEADINGS=H matches onto the side seen from the best of H headings; SECOND_MODEL=FILE joins a second model's descriptors)\n";
     return 1;
   }
   const auto model = SGSoftModel::load (argv[1]);
   const ShapeInputOptions& options = model->config ().inputs;
+  // SECOND_MODEL=FILE: both models' descriptors joined (an ensemble of two).
+  const SGSoftModel::ConstPtr second = std::getenv ("SECOND_MODEL") ? SGSoftModel::load (std::getenv ("SECOND_MODEL")) : nullptr;
   const std::string dir = std::string (argv[2]) + "/FAUST_r/vtx_5k/";
   const std::string corres = dir + "corres/";
   std::cout << std::fixed << std::setprecision (2);
@@ -97,8 +100,20 @@ main (int argc, char** argv)
     carryToScan (point_of, sx, gy, sym_points, sym_truth);
 
     const int orders = std::getenv ("SCAN_ORDERS") ? std::atoi (std::getenv ("SCAN_ORDERS")) : 1;
-    const DescriptorMatrix scan_d = describeInOrders (*model, scan.surface, std::max (1, orders));
-    const DescriptorMatrix target_d = model->describe (computeShapeInputs (y, options));
+    DescriptorMatrix scan_d = describeInOrders (*model, scan.surface, std::max (1, orders));
+    DescriptorMatrix target_d = model->describe (computeShapeInputs (y, options));
+    if (second)
+    {
+      // Both models' descriptors side by side, each unit length: cosine similarity is the mean of
+      // the two models' similarities.
+      const auto joined = [] (const DescriptorMatrix& a, const DescriptorMatrix& b) {
+        DescriptorMatrix j (a.rows (), a.cols () + b.cols ());
+        j << a, b;
+        return DescriptorMatrix (j / std::sqrt (2.0f));
+      };
+      scan_d = joined (scan_d, describeInOrders (*second, scan.surface, 1));
+      target_d = joined (target_d, second->describe (computeShapeInputs (y, second->config ().inputs)));
+    }
     std::vector<int> map = exactNearestNeighbours (scan_d, target_d, DescriptorMetric::Cosine).index;
     if (std::getenv ("VISIBLE_HEADINGS"))
     {

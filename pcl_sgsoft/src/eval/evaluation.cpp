@@ -109,11 +109,15 @@ formatEta (double seconds)
 } // namespace
 
 VirtualScan
-benchmarkScan (const Surface& shape, const std::string& name, int views)
+benchmarkScan (const Surface& shape, const std::string& name, int views, double heading_degrees)
 {
   VirtualScanOptions o;
   o.seed = std::hash<std::string> () (name);
-  return virtualScanAroundTheBody (shape, views, o);
+  const Eigen::Matrix3d turn = Eigen::AngleAxisd (heading_degrees * M_PI / 180.0, Eigen::Vector3d::UnitY ()).toRotationMatrix ();
+  std::vector<Eigen::Vector3d> directions = aroundTheBody (views);
+  for (Eigen::Vector3d& d : directions)
+    d = turn * d;
+  return virtualScanFrom (shape, directions, o);
 }
 
 void
@@ -179,9 +183,9 @@ orderByTarget (const std::vector<ShapePair>& pairs)
 /** The partial mode's scan of shape \a name (benchmarkScan()), as one cloud, with its ground truth
  * carried over: line k names the scan point of the shape's vertex gt[k] (its first return), or -1. */
 void
-replaceByScan (ShapeData& d, int views, const std::string& name)
+replaceByScan (ShapeData& d, int views, double heading_degrees, const std::string& name)
 {
-  VirtualScan scan = benchmarkScan (d.surface, name, views);
+  VirtualScan scan = benchmarkScan (d.surface, name, views, heading_degrees);
   const std::vector<int>& source_vertex = scan.source_vertex;
   std::vector<int> point_of (static_cast<std::size_t> (d.surface.numVertices ()), -1);
   for (std::size_t i = source_vertex.size (); i-- > 0;)
@@ -238,7 +242,7 @@ private:
     d.gt = readVts (info.gt_path);
     d.sym_gt = info.sym_gt_path.empty () ? info.derived_sym_gt : readVts (info.sym_gt_path);
     if (scanned)
-      replaceByScan (d, options_.partial_views, info.name);
+      replaceByScan (d, options_.partial_views, options_.scan_heading_degrees, info.name);
     if (options_.random_rotation_seed != 0)
       d.surface = randomlyRotated (d.surface, options_.random_rotation_seed ^ std::hash<std::string> () (info.name));
     const auto start = Clock::now ();
@@ -358,9 +362,14 @@ evaluate (const DescriptorMethod& method, const BenchmarkDataset& dataset, const
     fs::create_directories (options.save_maps_dir);
   DatasetResult result;
   result.method = method.name ();
-  result.dataset = options.partial_views > 0
-                       ? dataset.name + " (" + std::to_string (options.partial_views) + "-view scans)"
-                       : dataset.name;
+  result.dataset = dataset.name;
+  if (options.partial_views > 0)
+  {
+    std::ostringstream heading;
+    heading << options.scan_heading_degrees;
+    result.dataset += " (" + std::to_string (options.partial_views) + "-view scans" +
+                      (options.scan_heading_degrees != 0.0 ? ", heading " + heading.str () : std::string ()) + ")";
+  }
   result.thresholds = defaultCurveThresholds ();
   result.pairs.resize (pairs.size ());
 

@@ -34,6 +34,10 @@ struct EvaluationOptions
    * default rays and noise, aroundTheBody() directions, seeded by the shape's name); targets stay
    * whole. The error covers the ground-truth points the scan saw. */
   int partial_views = 0;
+  /** The partial mode's views all turned by this many degrees about the vertical (+y) axis: 0
+   * looks from the front first (aroundTheBody()); 90, 180 and 270 give other scans of the same
+   * shapes, which a validation run needs when a handful of front scans is too few to rank models. */
+  double scan_heading_degrees = 0.0;
   /** What follows the nearest neighbours. Here the default is the plain map (no refinement, no
    * left-right decision); the left-right decision is made only for methods that describe
    * mirror images (see ShapeDescription::mirrored). */
@@ -95,11 +99,12 @@ DatasetResult
 evaluate (const DescriptorMethod& method, const BenchmarkDataset& dataset, const EvaluationOptions& options);
 
 /** \brief The scan that the partial mode (EvaluationOptions::partial_views) makes of the benchmark
- * shape \a name: virtualScanAroundTheBody() from \a views directions with its default rays and
- * noise, seeded by the name, so that every run, and every probe that studies those scans, sees the
- * same points. */
+ * shape \a name: virtualScanFrom() the aroundTheBody (\a views) directions, turned by
+ * \a heading_degrees about the vertical (+y) axis, with the scanner's default rays and noise,
+ * seeded by the name, so that every run, and every probe that studies those scans, sees the same
+ * points. */
 VirtualScan
-benchmarkScan (const Surface& shape, const std::string& name, int views);
+benchmarkScan (const Surface& shape, const std::string& name, int views, double heading_degrees = 0.0);
 
 /** \brief Writes a map file: one line per source vertex, the 0-based index of its target vertex. */
 void
