@@ -66,6 +66,48 @@ describeInOrders (const SGSoftModel& model, const Surface& cloud, int orders)
   return sum;
 }
 
+/** The scan matched only onto the target vertices a sensor sees from one of \a headings headings
+ * round the body: the heading whose matches are most similar on average. Prints each heading's
+ * error (by \a error) and mean similarity. */
+template <typename Error> std::vector<int>
+matchOntoVisibleSide (const DescriptorMatrix& scan_d, const DescriptorMatrix& target_d, const Surface& target,
+                      int headings, const Error& error)
+{
+  std::vector<int> best_map;
+  double best = -2;
+  std::cout << "   headings";
+  for (int h = 0; h < headings; ++h)
+  {
+    const double heading = 2 * M_PI * h / headings;
+    VirtualScanOptions o;
+    o.direction = Eigen::Vector3d (std::sin (heading), 0.0, -std::cos (heading));
+    o.noise = 0.0;
+    std::vector<int> seen = virtualScan (target, o).source_vertex;
+    std::sort (seen.begin (), seen.end ());
+    seen.erase (std::unique (seen.begin (), seen.end ()), seen.end ());
+    DescriptorMatrix visible (static_cast<Eigen::Index> (seen.size ()), target_d.cols ());
+    for (std::size_t i = 0; i < seen.size (); ++i)
+      visible.row (static_cast<Eigen::Index> (i)) = target_d.row (seen[i]);
+    const auto nearest = exactNearestNeighbours (scan_d, visible, DescriptorMetric::Cosine);
+    std::vector<int> candidate;
+    double similarity = 0;
+    for (std::size_t i = 0; i < nearest.index.size (); ++i)
+    {
+      candidate.push_back (seen[static_cast<std::size_t> (nearest.index[i])]);
+      similarity += nearest.score[i];
+    }
+    similarity /= static_cast<double> (nearest.index.size ());
+    std::cout << " " << h * 360 / headings << ":" << error (candidate) << "/" << similarity;
+    if (similarity > best)
+    {
+      best = similarity;
+      best_map = candidate;
+    }
+  }
+  std::cout << "\n";
+  return best_map;
+}
+
 } // namespace
 
 int
@@ -116,45 +158,8 @@ main (int argc, char** argv)
     }
     std::vector<int> map = exactNearestNeighbours (scan_d, target_d, DescriptorMetric::Cosine).index;
     if (std::getenv ("VISIBLE_HEADINGS"))
-    {
-      // Match only onto the target vertices a sensor sees from one of H headings round the body,
-      // the heading whose matches are most similar on average.
-      const int headings = std::atoi (std::getenv ("VISIBLE_HEADINGS"));
-      double best = -2;
-      std::string line;
-      for (int h = 0; h < headings; ++h)
-      {
-        const double heading = 2 * M_PI * h / headings;
-        VirtualScanOptions o;
-        o.direction = Eigen::Vector3d (std::sin (heading), 0.0, -std::cos (heading));
-        o.noise = 0.0;
-        const VirtualScan view = virtualScan (y, o);
-        std::vector<int> seen (view.source_vertex);
-        std::sort (seen.begin (), seen.end ());
-        seen.erase (std::unique (seen.begin (), seen.end ()), seen.end ());
-        DescriptorMatrix visible (static_cast<Eigen::Index> (seen.size ()), target_d.cols ());
-        for (std::size_t i = 0; i < seen.size (); ++i)
-          visible.row (static_cast<Eigen::Index> (i)) = target_d.row (seen[i]);
-        const auto nearest = exactNearestNeighbours (scan_d, visible, DescriptorMetric::Cosine);
-        std::vector<int> candidate;
-        double similarity = 0;
-        for (std::size_t i = 0; i < nearest.index.size (); ++i)
-        {
-          candidate.push_back (seen[static_cast<std::size_t> (nearest.index[i])]);
-          similarity += nearest.score[i];
-        }
-        similarity /= nearest.index.size ();
-        line += " " + std::to_string (h * 360 / headings) + ":" +
-                std::to_string (100.0 * mean (geodesicErrorsOnSurface (y, candidate, points, truth))).substr (0, 5) + "/" +
-                std::to_string (similarity).substr (0, 5);
-        if (similarity > best)
-        {
-          best = similarity;
-          map = candidate;
-        }
-      }
-      std::cout << "   headings" << line << "\n";
-    }
+      map = matchOntoVisibleSide (scan_d, target_d, y, std::atoi (std::getenv ("VISIBLE_HEADINGS")),
+                                  [&] (const std::vector<int>& m) { return 100.0 * mean (geodesicErrorsOnSurface (y, m, points, truth)); });
     const std::vector<double> error = geodesicErrorsOnSurface (y, map, points, truth);
     const std::vector<double> sym_error = geodesicErrorsOnSurface (y, map, sym_points, sym_truth);
     std::vector<double> mirrored_error (scan.source_vertex.size (), 1e9);
