@@ -136,6 +136,10 @@ main (int argc, char** argv)
   app.add_option ("--leaf", leaf, "Voxel grid both scans are thinned by (x sqrt(area))")->capture_default_str ();
   bool prerejective = false, verified = false, from_truth = false;
   double start_off = 0;
+  int verify = 10;
+  app.add_option ("--verify", verify, "With --sgsoft-verified: RANSAC hypotheses checked on the whole scans")
+      ->check (CLI::PositiveNumber)
+      ->capture_default_str ();
   app.add_option ("--start-off", start_off, "With --from-truth: start this many degrees (and a fifth as many % of the diagonal) off");
   app.add_flag ("--from-truth", from_truth,
                 "Only the final ICP, started from the true motion: where it settles shows whether the ICP itself, "
@@ -240,7 +244,8 @@ main (int argc, char** argv)
         score (method, scan_registration::registerWithSGSoft (source, target, model, scale));
       if (verified)
         for (const auto& [method, model] : models)
-          score (method + " + verified", scan_registration::registerWithSGSoftVerified (source, target, model, scale));
+          score (method + " + verified", scan_registration::registerWithSGSoftVerified (source, target, model, scale,
+                                                                                     static_cast<std::size_t> (verify)));
       if (prerejective)
         for (const auto& [method, model] : models)
           score (method + " + prerejective", scan_registration::registerWithSGSoftPrerejective (source, target, model, scale));
