@@ -79,7 +79,7 @@ thinned (const Cloud::Ptr& cloud, float leaf)
  * scans sliding along each other where point-to-point ICP settles 2-5 degrees off. In the
  * point-to-point stages pairs more than 3 times the median pair distance apart are dropped: two
  * scans that overlap by a third leave most points without a partner, and at 4 times the distance
- * those points pulled even the true motion 1-5 degrees away. */
+ * those points pulled even the true motion 1-16 degrees away. */
 inline Eigen::Matrix4f
 icpPolish (const Cloud::Ptr& source, const Cloud::Ptr& target, const Eigen::Matrix4f& start, float max_distance)
 {
