@@ -12,6 +12,7 @@
 #include <pcl_sgsoft/mesh/surface_io.h>
 #include <pcl_sgsoft/mesh/surface_properties.h>
 #include <pcl_sgsoft/model/sgsoft_model.h>
+#include <pcl_sgsoft/registration/map_orientation.h>
 #include <pcl_sgsoft/synth/virtual_scanner.h>
 
 #include <algorithm>
@@ -115,7 +116,7 @@ main (int argc, char** argv)
 {
   if (argc < 4)
   {
-    std::cerr << "usage: scan_sides MODEL DATA_DIR SRC:TGT... (SCAN_ORDERS=K averages K descriptions of each scan; VISIBLE_HEADINGS=H matches onto the side seen from the best of H headings; SECOND_MODEL=FILE joins a second model's descriptors)\n";
+    std::cerr << "usage: scan_sides MODEL DATA_DIR SRC:TGT... (SCAN_ORDERS=K averages K descriptions of each scan; VISIBLE_HEADINGS=H matches onto the side seen from the best of H headings; SECOND_MODEL=FILE joins a second model's descriptors; TARGET_SYMMETRY=1 tries the target's symmetry after the map)\n";
     return 1;
   }
   const auto model = SGSoftModel::load (argv[1]);
@@ -160,6 +161,27 @@ main (int argc, char** argv)
     if (std::getenv ("VISIBLE_HEADINGS"))
       map = matchOntoVisibleSide (scan_d, target_d, y, std::atoi (std::getenv ("VISIBLE_HEADINGS")),
                                   [&] (const std::vector<int>& m) { return 100.0 * mean (geodesicErrorsOnSurface (y, m, points, truth)); });
+    if (std::getenv ("TARGET_SYMMETRY"))
+    {
+      // The target's own left-right symmetry (its descriptors matched onto those of its mirror
+      // image) applied after the map: the alternative a mirrored map needs, whatever the scan's
+      // descriptors make of handedness. Kept when it keeps orientation better.
+      ShapeInputs mirrored = computeShapeInputs (y, options);
+      mirrorShapeInputs (options, mirrored);
+      const std::vector<int> symmetry =
+          exactNearestNeighbours (target_d.leftCols (model->describe (mirrored).cols ()), model->describe (mirrored),
+                                  DescriptorMetric::Cosine).index;
+      std::vector<int> alternative (map.size ());
+      for (std::size_t i = 0; i < map.size (); ++i)
+        alternative[i] = symmetry[static_cast<std::size_t> (map[i])];
+      const double direct = mapOrientation (scan.surface, y, map).score (),
+                   other = mapOrientation (scan.surface, y, alternative).score ();
+      std::cout << "   orientation " << direct << " / symmetric " << other << "  errors "
+                << 100.0 * mean (geodesicErrorsOnSurface (y, map, points, truth)) << " / "
+                << 100.0 * mean (geodesicErrorsOnSurface (y, alternative, points, truth)) << "\n";
+      if (other > direct)
+        map = alternative;
+    }
     const std::vector<double> error = geodesicErrorsOnSurface (y, map, points, truth);
     const std::vector<double> sym_error = geodesicErrorsOnSurface (y, map, sym_points, sym_truth);
     std::vector<double> mirrored_error (scan.source_vertex.size (), 1e9);
