@@ -109,6 +109,28 @@ matchOntoVisibleSide (const DescriptorMatrix& scan_d, const DescriptorMatrix& ta
   return best_map;
 }
 
+/** The map followed by the target's own left-right symmetry (each of its descriptors \a target_d
+ * matched onto those of its mirror image): the alternative a mirrored map needs, whatever the scan's
+ * descriptors make of handedness. Returned when it keeps orientation better than \a map. Prints
+ * both orientation scores and errors (by \a error). */
+template <typename Error> std::vector<int>
+withTargetSymmetryIfOrientedBetter (const SGSoftModel& model, const Surface& scan, const Surface& target,
+                                    const DescriptorMatrix& target_d, const std::vector<int>& map, const Error& error)
+{
+  const ShapeInputOptions& options = model.config ().inputs;
+  ShapeInputs mirrored = computeShapeInputs (target, options);
+  mirrorShapeInputs (options, mirrored);
+  const std::vector<int> symmetry =
+      exactNearestNeighbours (target_d, model.describe (mirrored), DescriptorMetric::Cosine).index;
+  std::vector<int> alternative (map.size ());
+  for (std::size_t i = 0; i < map.size (); ++i)
+    alternative[i] = symmetry[static_cast<std::size_t> (map[i])];
+  const double direct = mapOrientation (scan, target, map).score (), other = mapOrientation (scan, target, alternative).score ();
+  std::cout << "   orientation " << direct << " / symmetric " << other << "  errors " << error (map) << " / "
+            << error (alternative) << "\n";
+  return other > direct ? alternative : map;
+}
+
 } // namespace
 
 int
@@ -144,7 +166,8 @@ main (int argc, char** argv)
 
     const int orders = std::getenv ("SCAN_ORDERS") ? std::atoi (std::getenv ("SCAN_ORDERS")) : 1;
     DescriptorMatrix scan_d = describeInOrders (*model, scan.surface, std::max (1, orders));
-    DescriptorMatrix target_d = model->describe (computeShapeInputs (y, options));
+    const DescriptorMatrix first_target_d = model->describe (computeShapeInputs (y, options));
+    DescriptorMatrix target_d = first_target_d;
     if (second)
     {
       // Both models' descriptors side by side, each unit length: cosine similarity is the mean of
@@ -162,26 +185,8 @@ main (int argc, char** argv)
       map = matchOntoVisibleSide (scan_d, target_d, y, std::atoi (std::getenv ("VISIBLE_HEADINGS")),
                                   [&] (const std::vector<int>& m) { return 100.0 * mean (geodesicErrorsOnSurface (y, m, points, truth)); });
     if (std::getenv ("TARGET_SYMMETRY"))
-    {
-      // The target's own left-right symmetry (its descriptors matched onto those of its mirror
-      // image) applied after the map: the alternative a mirrored map needs, whatever the scan's
-      // descriptors make of handedness. Kept when it keeps orientation better.
-      ShapeInputs mirrored = computeShapeInputs (y, options);
-      mirrorShapeInputs (options, mirrored);
-      const std::vector<int> symmetry =
-          exactNearestNeighbours (target_d.leftCols (model->describe (mirrored).cols ()), model->describe (mirrored),
-                                  DescriptorMetric::Cosine).index;
-      std::vector<int> alternative (map.size ());
-      for (std::size_t i = 0; i < map.size (); ++i)
-        alternative[i] = symmetry[static_cast<std::size_t> (map[i])];
-      const double direct = mapOrientation (scan.surface, y, map).score (),
-                   other = mapOrientation (scan.surface, y, alternative).score ();
-      std::cout << "   orientation " << direct << " / symmetric " << other << "  errors "
-                << 100.0 * mean (geodesicErrorsOnSurface (y, map, points, truth)) << " / "
-                << 100.0 * mean (geodesicErrorsOnSurface (y, alternative, points, truth)) << "\n";
-      if (other > direct)
-        map = alternative;
-    }
+      map = withTargetSymmetryIfOrientedBetter (*model, scan.surface, y, first_target_d, map,
+                                                [&] (const std::vector<int>& m) { return 100.0 * mean (geodesicErrorsOnSurface (y, m, points, truth)); });
     const std::vector<double> error = geodesicErrorsOnSurface (y, map, points, truth);
     const std::vector<double> sym_error = geodesicErrorsOnSurface (y, map, sym_points, sym_truth);
     std::vector<double> mirrored_error (scan.source_vertex.size (), 1e9);
