@@ -42,7 +42,7 @@ splitCommas (const std::string& s)
   return out;
 }
 
-/** OUT.json, OUT.md and (when a display can be had) OUT.png. */
+/** The JSON report at \a report (OUT.json, any name), OUT.md and (when a display can be had) OUT.png beside it. */
 void
 writeReports (const std::string& report, const std::vector<DatasetResult>& results, bool can_plot)
 {
@@ -83,7 +83,7 @@ main (int argc, char** argv)
   app.add_option ("--dataset", datasets, "Benchmark folder (repeatable)")->required ();
   app.add_option ("--pairs", options.max_pairs, "An evenly spaced subset of this many pairs (0: all)");
   app.add_option ("--save-maps", maps, "Write SRC__TGT.map files here (OUTDIR/<dataset>/ with several datasets)");
-  app.add_option ("--report", report, "Write OUT.json, OUT.md (table) and OUT.png (error curves)");
+  app.add_option ("--report", report, "Write the JSON report to this path (OUT.json), with OUT.md (table) and OUT.png (error curves) beside it");
   app.add_option ("--cache", options.cache_dir, "Geodesic cache folder")->capture_default_str ();
   app.add_option ("--split", split, "test, or train (for choosing options; never for reported figures)")->capture_default_str ()
       ->check (CLI::IsMember ({"test", "train"}));

@@ -7,7 +7,8 @@
 // 30-90% (shared mesh vertices over the smaller scan's), the second scan moved by a random
 // rotation and a translation of about a third of the body's diagonal. Registered by
 // examples/scan_registration_pipeline.h: SGSoft (both shipped models) + RANSAC + ICP, and FPFH +
-// SampleConsensusPrerejective + ICP. Success: rotation error under 5 degrees and translation
+// SampleConsensusPrerejective + ICP; with --sgsoft-verified also the better of verified SGSoft's
+// and FPFH's results by the scans' overlap (betterOfTwo). Success: rotation error under 5 degrees and translation
 // error under 2% of the body's bounding-box diagonal. --from-truth runs only the final ICP, from
 // the true motion (or --start-off degrees off it), on the same pairs: the ceiling of every
 // pipeline. A benchmark program: run by hand.
@@ -134,7 +135,7 @@ main (int argc, char** argv)
   app.add_option ("--pairs", pairs, "Scan pairs")->check (CLI::PositiveNumber)->capture_default_str ();
   app.add_option ("--seed", seed, "Views, noise and motions")->capture_default_str ();
   app.add_option ("--leaf", leaf, "Voxel grid both scans are thinned by (x sqrt(area))")->capture_default_str ();
-  bool prerejective = false, verified = false, from_truth = false;
+  bool prerejective = false, verified = false, from_truth = false, free_space = false;
   double start_off = 0;
   int verify = 10;
   app.add_option ("--verify", verify, "With --sgsoft-verified: RANSAC hypotheses checked on the whole scans")
@@ -146,6 +147,9 @@ main (int argc, char** argv)
                 "not the coarse stage, misses");
   app.add_flag ("--sgsoft-verified", verified,
                 "Also SGSoft with RANSAC's best hypotheses checked on the whole scans (registerWithSGSoftVerified)");
+  app.add_flag ("--free-space", free_space,
+                "With --sgsoft-verified: also the same with motions judged by the scans' free space too (MotionCheck with "
+                "the sensors), alone and against FPFH");
   app.add_flag ("--sgsoft-prerejective", prerejective,
                 "Also SGSoft descriptors in FPFH's pipeline (SampleConsensusPrerejective in place of reciprocal matches "
                 "and RANSAC)");
@@ -242,14 +246,28 @@ main (int argc, char** argv)
       }
       for (const auto& [method, model] : models)
         score (method, scan_registration::registerWithSGSoft (source, target, model, scale));
+      const scan_registration::Sensors sensors{sensor_b, sensor_a};
+      std::map<std::string, scan_registration::Result> verified_results, free_space_results;
       if (verified)
         for (const auto& [method, model] : models)
-          score (method + " + verified", scan_registration::registerWithSGSoftVerified (source, target, model, scale,
-                                                                                     static_cast<std::size_t> (verify)));
+        {
+          score (method + " + verified", verified_results[method] = scan_registration::registerWithSGSoftVerified (
+                                             source, target, model, scale, static_cast<std::size_t> (verify)));
+          if (free_space)
+            score (method + " + verified with free space",
+                   free_space_results[method] = scan_registration::registerWithSGSoftVerified (
+                       source, target, model, scale, static_cast<std::size_t> (verify), &sensors));
+        }
       if (prerejective)
         for (const auto& [method, model] : models)
           score (method + " + prerejective", scan_registration::registerWithSGSoftPrerejective (source, target, model, scale));
-      score ("PCL FPFH", scan_registration::registerWithFpfh (source, sensor_b, target, sensor_a, scale));
+      const auto fpfh = scan_registration::registerWithFpfh (source, sensor_b, target, sensor_a, scale);
+      score ("PCL FPFH", fpfh);
+      for (const auto& [method, result] : verified_results)
+        score (method + " + verified, or FPFH", scan_registration::betterOfTwo (source, target, result, fpfh, scale));
+      for (const auto& [method, result] : free_space_results)
+        score (method + " + verified with free space, or FPFH",
+               scan_registration::betterOfTwo (source, target, result, fpfh, scale, &sensors));
       std::cout << std::endl;
     }
 

@@ -4,9 +4,12 @@
 //   FPFH:   NormalEstimationOMP + FPFHEstimationOMP -> SampleConsensusPrerejective -> ICP
 // (PCL's own pipeline, as in its "robust pose estimation" tutorial), SGSoft descriptors in that
 // same pipeline in place of FPFH, and SGSoft with RANSAC's best motions checked on the whole scans
-// (registerWithSGSoftVerified). All end in the same ICP: three point-to-point stages, then generalized ICP (icpPolish).
+// (registerWithSGSoftVerified), and the better of SGSoft's and FPFH's results by the same check
+// (betterOfTwo). All end in the same ICP: three point-to-point stages, then generalized ICP (icpPolish).
 // Used by example_scan_registration and by bench/scan_registration.
 #pragma once
+
+#include "free_space.h"
 
 #include <pcl_sgsoft/features/sgsoft_feature.h>
 #include <pcl_sgsoft/registration/correspondence_estimation_sgsoft.h>
@@ -25,6 +28,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
+#include <optional>
 #include <random>
 #include <stdexcept>
 #include <utility>
@@ -194,6 +199,53 @@ overlapFraction (const Cloud& source, const pcl::KdTreeFLANN<pcl::PointXYZ>& tar
   return source.empty () ? 0.0 : static_cast<double> (close) / static_cast<double> (source.size ());
 }
 
+/** Where each scan was taken from, in its own frame (PCL keeps it in a cloud's sensor_origin_). */
+struct Sensors
+{
+  Eigen::Vector3f source, target;
+};
+
+/** How well a finished motion lays one scan onto the other, for choosing among motions. */
+class MotionCheck
+{
+public:
+  /** Without \a sensors, by the overlap alone. */
+  MotionCheck (const Cloud::Ptr& source, const Cloud::Ptr& target, const Scale& scale, const Sensors* sensors = nullptr)
+    : source_ (source), target_ (target), scale_ (scale)
+  {
+    tree_.setInputCloud (target);
+    if (sensors)
+    {
+      target_view_.emplace (*target, sensors->target, scale.inlier_distance);
+      source_view_.emplace (*source, sensors->source, scale.inlier_distance);
+    }
+  }
+
+  /** The fraction of source points \a motion brings within the inlier distance of the target, less,
+   * when the sensors are known, the fractions of each scan it puts in the other's free space (in
+   * front of what the other's sensor saw, by more than twice the inlier distance). The overlap
+   * alone prefers a motion that slides a small overlap along the body, where the scans meet more
+   * than they should; such a motion puts points where the other sensor saw empty space. */
+  double
+  score (const Eigen::Matrix4f& motion) const
+  {
+    double s = overlapFraction (*source_, tree_, motion, scale_.inlier_distance);
+    if (target_view_ && source_view_)
+    {
+      const float tolerance = 2.0f * scale_.inlier_distance;
+      const Eigen::Matrix4f inverse = motion.inverse ();
+      s -= target_view_->violations (*source_, motion, tolerance) + source_view_->violations (*target_, inverse, tolerance);
+    }
+    return s;
+  }
+
+private:
+  Cloud::Ptr source_, target_;
+  Scale scale_;
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree_;
+  std::optional<SensorDepth> target_view_, source_view_;
+};
+
 /** A rigid motion and the candidate correspondences it explains. */
 struct Hypothesis
 {
@@ -262,12 +314,12 @@ bestHypotheses (const Cloud& source, const Cloud& target, const pcl::Corresponde
 
 /** SGSoft descriptors and reciprocal matches as registerWithSGSoft(), but RANSAC's best
  * hypotheses are checked on the whole scans: each of the \a verify best is polished by ICP, and the
- * one that brings the most source points within the inlier distance of the target wins. A wrong
+ * one with the best MotionCheck score wins (with \a sensors, free space counts against it). A wrong
  * motion can explain as many descriptor matches as the right one (a body has two arms); it
  * rarely lays as much of one scan onto the other. */
 inline Result
 registerWithSGSoftVerified (const Cloud::Ptr& source, const Cloud::Ptr& target, const pcl::sgsoft::SGSoftModel::ConstPtr& model,
-                            const Scale& scale, std::size_t verify = 10)
+                            const Scale& scale, std::size_t verify = 10, const Sensors* sensors = nullptr)
 {
   Result r;
   const auto [source_features, target_features] = sgsoftFeatures (source, target, model, r);
@@ -280,16 +332,15 @@ registerWithSGSoftVerified (const Cloud::Ptr& source, const Cloud::Ptr& target, 
   if (hypotheses.empty ())
     return r;
   start = std::chrono::steady_clock::now ();
-  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
-  tree.setInputCloud (target);
-  double best = -1;
+  const MotionCheck check (source, target, scale, sensors);
+  double best = -std::numeric_limits<double>::infinity ();
   for (const auto& h : hypotheses)
   {
     const Eigen::Matrix4f polished = icpPolish (source, target, h.motion, scale.icp_distance);
-    const double overlap = overlapFraction (*source, tree, polished, scale.inlier_distance);
-    if (overlap > best)
+    const double score = check.score (polished);
+    if (score > best)
     {
-      best = overlap;
+      best = score;
       r.motion = polished;
       r.inliers = h.inliers;
     }
@@ -376,6 +427,26 @@ registerWithFpfh (const Cloud::Ptr& source, const Eigen::Vector3f& source_sensor
   const auto source_features = describe (source, source_sensor), target_features = describe (target, target_sensor);
   r.seconds_features = secondsSince (start);
   prerejectiveThenIcp<pcl::FPFHSignature33> (source, source_features, target, target_features, scale, r);
+  return r;
+}
+
+/** Whichever of two finished registrations (\a a, \a b) has the better MotionCheck score, with
+ * both runs' costs: one pipeline's failures are often the other's
+ * successes (SGSoft's and FPFH's descriptors fail on different scans), and the same check on the
+ * whole scans that picks among SGSoft's hypotheses (registerWithSGSoftVerified) picks between them. */
+inline Result
+betterOfTwo (const Cloud::Ptr& source, const Cloud::Ptr& target, const Result& a, const Result& b, const Scale& scale,
+             const Sensors* sensors = nullptr)
+{
+  if (!a.found || !b.found)
+    return a.found ? a : b;
+  const auto start = std::chrono::steady_clock::now ();
+  const MotionCheck check (source, target, scale, sensors);
+  const bool first = check.score (a.motion) >= check.score (b.motion);
+  Result r = first ? a : b;
+  r.seconds_features = a.seconds_features + b.seconds_features;
+  r.seconds_coarse = a.seconds_coarse + b.seconds_coarse;
+  r.seconds_icp = a.seconds_icp + b.seconds_icp + secondsSince (start);
   return r;
 }
 

@@ -1,8 +1,11 @@
-// The virtual scanner: what one viewpoint sees of a mesh, with each return's source vertex.
+// The virtual scanner: what one viewpoint sees of a mesh, with each return's source vertex; and the
+// free space its sensor saw (examples/free_space.h), which registration checks motions against.
 #include "support/test_shapes.h"
 
 #include <pcl_sgsoft/mesh/surface_properties.h>
 #include <pcl_sgsoft/synth/virtual_scanner.h>
+
+#include "../examples/free_space.h"
 
 #include <gtest/gtest.h>
 
@@ -107,4 +110,44 @@ TEST (VirtualScanner, TrainingScansAreReproducibleAndSeeMoreFromAllRound)
     EXPECT_GT (front.surface.numVertices (), 1000);
     EXPECT_GT (seen (randomTrainingScan (sphere, rng, all_round)), 0.8);
   }
+}
+
+namespace {
+
+pcl::PointCloud<pcl::PointXYZ>
+asCloud (const Surface& s, const Eigen::Vector3f& shift = Eigen::Vector3f::Zero ())
+{
+  pcl::PointCloud<pcl::PointXYZ> c;
+  for (int i = 0; i < s.numVertices (); ++i)
+    c.push_back (pcl::PointXYZ (static_cast<float> (s.vertices (i, 0)) + shift.x (), static_cast<float> (s.vertices (i, 1)) + shift.y (),
+                                static_cast<float> (s.vertices (i, 2)) + shift.z ()));
+  return c;
+}
+
+} // namespace
+
+TEST (FreeSpace, AScanIsNotInItsOwnFreeSpaceButACopyMovedTowardsOrAlongItIs)
+{
+  const double radius = 2.0;
+  const Surface sphere = sgsoft_test::makeSphere (3000, radius);
+  VirtualScanOptions o;
+  o.noise = 0.0;
+  o.direction = Eigen::Vector3d (0, 0, -1);
+  const auto scan = asCloud (virtualScan (sphere, o).surface);
+  const scan_registration::SensorDepth view (scan, Eigen::Vector3f (0, 0, 40), 0.08f);
+  const Eigen::Matrix4f still = Eigen::Matrix4f::Identity ();
+  const float tolerance = 0.1f;
+  EXPECT_LT (view.violations (scan, still, tolerance), 0.01);
+  // The hidden half lies behind what the sensor saw: it says nothing against a motion.
+  pcl::PointCloud<pcl::PointXYZ> far_side;
+  for (const auto& p : asCloud (sphere))
+    if (p.z < -0.2f)
+      far_side.push_back (p);
+  EXPECT_LT (view.violations (far_side, still, tolerance), 0.01);
+  // Towards the sensor, everything is in front of the surface it saw.
+  EXPECT_GT (view.violations (asCloud (virtualScan (sphere, o).surface, {0, 0, 0.5f}), still, tolerance), 0.95);
+  // Slid sideways by a quarter of the radius, the cap stands in front of the sphere or beside it.
+  Eigen::Matrix4f slide = Eigen::Matrix4f::Identity ();
+  slide (0, 3) = 0.5f;
+  EXPECT_GT (view.violations (scan, slide, tolerance), 0.2);
 }

@@ -27,3 +27,7 @@ target_link_libraries(view_probe PRIVATE pcl_sgsoft)
 # elsewhere, per pair.
 add_executable(scan_sides scan_sides.cpp)
 target_link_libraries(scan_sides PRIVATE pcl_sgsoft)
+
+# Whether the orientation score separates right maps from mirrored ones on meshes, clouds and scans.
+add_executable(orientation_truth orientation_truth.cpp)
+target_link_libraries(orientation_truth PRIVATE pcl_sgsoft)

@@ -420,6 +420,7 @@ evaluate (const DescriptorMethod& method, const BenchmarkDataset& dataset, const
     r.direct_orientation = map.direct_orientation;
     r.tried_alternative = map.tried_alternative;
     r.choice = map.choice;
+    r.candidate_orientations = map.candidate_orientations;
     if (map.tried_alternative)
       r.candidate_mean_errors = candidateErrors (map, *target_distances, target_sqrt_area, lines);
     r.facing_away = facingAway (target_normals, map.source_to_target, lines);

@@ -65,6 +65,7 @@ writeJsonReport (const std::string& path, const std::vector<DatasetResult>& resu
                            {"tried_alternative", p.tried_alternative},
                            {"choice", p.choice == MapChoice::Direct ? "direct" : p.choice == MapChoice::Mirrored ? "mirrored" : "combined"},
                            {"candidate_mean_errors", p.candidate_mean_errors},
+                           {"candidate_orientations", p.candidate_orientations},
                            {"facing_away", p.facing_away >= 0 ? nlohmann::json (p.facing_away) : nlohmann::json (nullptr)},
                            {"repaired", p.repaired},
                            {"unrepaired_mean_error", p.repaired ? nlohmann::json (p.unrepaired_mean_error) : nlohmann::json (nullptr)},

@@ -108,6 +108,7 @@ decideLeftRight (const DescribedShape& source, const DescribedShape& target, con
   std::vector<int> direct = std::move (out.source_to_target);
   const double flipped_score = mapOrientation (*source.surface, *target.surface, flipped).score ();
   const double combined_score = mapOrientation (*source.surface, *target.surface, combined).score ();
+  out.candidate_orientations = {out.direct_orientation, flipped_score, combined_score};
 
   out.choice = MapChoice::Direct;
   double best = out.direct_orientation;

@@ -66,6 +66,7 @@ struct PairResult
   MapChoice choice = MapChoice::Direct; ///< ... and returned this one
   /** When tried: the error of each candidate (direct, mirrored, combined), for studying the decision. */
   std::vector<double> candidate_mean_errors;
+  std::vector<double> candidate_orientations; ///< ... and orientation score (DenseMap::candidate_orientations)
   /** Fraction of the scored points whose match lies where the target's surface faces away from
    * the true point's (vertex normals at an angle above 90 degrees): a front matched onto a back;
    * -1 when the target has no faces. Left-right swaps keep it low, front-back confusions raise it. */

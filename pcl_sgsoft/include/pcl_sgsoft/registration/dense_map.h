@@ -83,6 +83,8 @@ struct DenseMap
   bool tried_alternative = false; ///< the mirrored and combined candidates were made
   MapChoice choice = MapChoice::Direct;
   double direct_orientation = 0.0; ///< score of the direct candidate
+  /** Orientation scores of the direct, mirrored and combined candidates, when they were made. */
+  std::vector<double> candidate_orientations;
   /** The candidates not returned, when the alternatives were tried. */
   std::vector<std::vector<int>> others;
   /** Eigenfunctions of refinement's last step: ZoomOutOptions::final_size, or fewer when a
