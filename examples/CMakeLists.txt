@@ -12,6 +12,7 @@ endforeach()
 # Rigid registration uses PCL's registration library (RANSAC rejection, SVD alignment) as any
 # PCL program does: pcl_sgsoft itself links only the PCL libraries it needs.
 target_link_libraries(example_rigid_registration PRIVATE ${PCL_REGISTRATION_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES})
-# Scan registration also thins the scans (PCL filters) and has PCL's FPFH pipeline beside it.
+# Scan registration also thins the scans (PCL filters), runs PCL's FPFH pipeline beside SGSoft and
+# reads PCD viewpoints (PCL io).
 target_link_libraries(example_scan_registration PRIVATE ${PCL_REGISTRATION_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES}
-                      ${PCL_FILTERS_LIBRARIES} ${PCL_FEATURES_LIBRARIES})
+                      ${PCL_FILTERS_LIBRARIES} ${PCL_FEATURES_LIBRARIES} ${PCL_IO_LIBRARIES})

@@ -1,5 +1,5 @@
 // Example (d): two overlapping depth scans of one person registered rigidly, the way PCL users
-// register scans every day, with SGSoft correspondences in place of FPFH.
+// register scans every day: SGSoft correspondences, with PCL's FPFH pipeline as a second opinion.
 //
 //   example_scan_registration SOURCE.pcd TARGET.pcd [MODEL]   (any cloud or mesh format)
 //     prints the 4x4 motion that takes SOURCE onto TARGET;
@@ -8,11 +8,13 @@
 //     moves the first scan by a known motion, registers it back and prints the error; exits 1
 //     when the rotation is off by more than 5 degrees.
 //
-// The pipeline (examples/scan_registration_pipeline.h): both scans thinned by a voxel grid, SGSoft
-// descriptors, PCL's SampleConsensusPrerejective over them (as PCL's tutorial does with FPFH),
-// ICP. It registered more training pairs than reciprocal matches with RANSAC (the header's other
-// SGSoft pipeline). On single-view scans the descriptors agree less than on whole shapes:
-// bench/scan_registration gives the success rates against PCL's FPFH pipeline (docs/BENCHMARKS.md).
+// The pipeline (examples/scan_registration_pipeline.h): both scans thinned by a voxel grid; SGSoft
+// descriptors, reciprocal matches, RANSAC's 10 best motions each polished by ICP and checked on the
+// whole scans; PCL's own FPFH pipeline beside it; and whichever of the two motions lays more of one
+// scan onto the other. Of the header's pipelines, that registered the most training pairs
+// (bench/scan_registration; its success rates against PCL's FPFH pipeline are in docs/BENCHMARKS.md).
+// FPFH turns its normals towards each scan's sensor: a PCD file's VIEWPOINT, else the origin, where
+// a depth camera's own frame has it.
 #include "scan_registration_pipeline.h"
 
 #include <pcl_sgsoft/mesh/pcl_conversions.h>
@@ -22,10 +24,12 @@
 #include <pcl_sgsoft/synth/virtual_scanner.h>
 
 #include <pcl/common/transforms.h>
+#include <pcl/io/pcd_io.h>
 
 #include <Eigen/Geometry>
 
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 
 using scan_registration::Cloud;
@@ -54,6 +58,37 @@ scaleFor (const Cloud& cloud, float& leaf)
   return s;
 }
 
+/** Where a scan was taken from: a PCD file's VIEWPOINT, else the origin. */
+Eigen::Vector3f
+sensorOf (const std::string& path)
+{
+  if (std::filesystem::path (path).extension () != ".pcd")
+    return Eigen::Vector3f::Zero ();
+  pcl::PCDReader reader;
+  pcl::PCLPointCloud2 header;
+  Eigen::Vector4f origin = Eigen::Vector4f::Zero ();
+  Eigen::Quaternionf orientation;
+  int version = 0, type = 0;
+  unsigned int offset = 0;
+  if (reader.readHeader (path, header, origin, orientation, version, type, offset) < 0)
+    throw std::runtime_error (path + ": cannot read its PCD header");
+  return origin.head<3> ();
+}
+
+/** Verified SGSoft and PCL's FPFH pipeline on the thinned scans, and the better of the two. */
+scan_registration::Result
+registerScans (const Cloud::Ptr& source, const Cloud::Ptr& target, const pcl::sgsoft::SGSoftModel::ConstPtr& model,
+               const scan_registration::Scale& scale, const scan_registration::Sensors& sensors, float leaf)
+{
+  const auto source_points = thinned (source, leaf), target_points = thinned (target, leaf);
+  const auto sgsoft = scan_registration::registerWithSGSoftVerified (source_points, target_points, model, scale);
+  const auto fpfh = scan_registration::registerWithFpfh (source_points, sensors.source, target_points, sensors.target, scale);
+  bool sgsoft_kept = false;
+  auto r = scan_registration::betterOfTwo (source_points, target_points, sgsoft, fpfh, scale, nullptr, &sgsoft_kept);
+  std::cout << "kept " << (sgsoft_kept ? "SGSoft's" : "FPFH's") << " motion\n";
+  return r;
+}
+
 Eigen::Vector3d
 horizontal (double degrees)
 {
@@ -76,8 +111,7 @@ main (int argc, char** argv)
       auto target = pcl::sgsoft::toPointCloud (pcl::sgsoft::loadSurface (argv[2]));
       float leaf = 0;
       const auto scale = scaleFor (*target, leaf);
-      const auto r =
-          scan_registration::registerWithSGSoftPrerejective (thinned (source, leaf), thinned (target, leaf), model, scale);
+      const auto r = registerScans (source, target, model, scale, {sensorOf (argv[1]), sensorOf (argv[2])}, leaf);
       if (!r.found)
         throw std::runtime_error ("no rigid motion found (" + std::to_string (r.inliers) + " of " +
                                   std::to_string (r.candidates) + " points agree)");
@@ -102,8 +136,12 @@ main (int argc, char** argv)
 
     float leaf = 0;
     const auto scale = scaleFor (*side, leaf);
-    const auto r =
-        scan_registration::registerWithSGSoftPrerejective (thinned (moved, leaf), thinned (side, leaf), model, scale);
+    // The scanner is orthographic: its sensor stands far back along each view.
+    const Eigen::Vector3f centre = body.vertices.colwise ().mean ().cast<float> ().transpose ();
+    const float far = 10.0f * static_cast<float> ((body.vertices.colwise ().maxCoeff () - body.vertices.colwise ().minCoeff ()).norm ());
+    const scan_registration::Sensors sensors{motion * (centre - far * horizontal (0.0).cast<float> ()),
+                                             centre - far * horizontal (50.0).cast<float> ()};
+    const auto r = registerScans (moved, side, model, scale, sensors, leaf);
     const Eigen::Matrix3f residual = r.motion.topLeftCorner<3, 3> () * motion.linear ();
     const double degrees = Eigen::AngleAxisf (residual).angle () * 180.0 / kPi;
     std::cout << "scans of " << front->size () << " and " << side->size () << " points, views 50 degrees apart; "

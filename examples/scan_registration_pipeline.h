@@ -433,16 +433,23 @@ registerWithFpfh (const Cloud::Ptr& source, const Eigen::Vector3f& source_sensor
 /** Whichever of two finished registrations (\a a, \a b) has the better MotionCheck score, with
  * both runs' costs: one pipeline's failures are often the other's
  * successes (SGSoft's and FPFH's descriptors fail on different scans), and the same check on the
- * whole scans that picks among SGSoft's hypotheses (registerWithSGSoftVerified) picks between them. */
+ * whole scans that picks among SGSoft's hypotheses (registerWithSGSoftVerified) picks between them.
+ * \a kept_first, when given, says whether \a a was kept. */
 inline Result
 betterOfTwo (const Cloud::Ptr& source, const Cloud::Ptr& target, const Result& a, const Result& b, const Scale& scale,
-             const Sensors* sensors = nullptr)
+             const Sensors* sensors = nullptr, bool* kept_first = nullptr)
 {
   if (!a.found || !b.found)
+  {
+    if (kept_first)
+      *kept_first = a.found;
     return a.found ? a : b;
+  }
   const auto start = std::chrono::steady_clock::now ();
   const MotionCheck check (source, target, scale, sensors);
   const bool first = check.score (a.motion) >= check.score (b.motion);
+  if (kept_first)
+    *kept_first = first;
   Result r = first ? a : b;
   r.seconds_features = a.seconds_features + b.seconds_features;
   r.seconds_coarse = a.seconds_coarse + b.seconds_coarse;
