@@ -222,10 +222,11 @@ public:
   }
 
   /** The fraction of source points \a motion brings within the inlier distance of the target, less,
-   * when the sensors are known, the fractions of each scan it puts in the other's free space (in
-   * front of what the other's sensor saw, by more than twice the inlier distance). The overlap
-   * alone prefers a motion that slides a small overlap along the body, where the scans meet more
-   * than they should; such a motion puts points where the other sensor saw empty space. */
+   * when the sensors are known, the fraction of each scan it puts in the other's free space
+   * (SensorDepth::violations, tolerance twice the inlier distance). Where two scans overlap
+   * little, the overlap alone can prefer a motion that slides one a little along the other, since
+   * that brings more points together; such a motion puts points where the other sensor saw
+   * empty space. */
   double
   score (const Eigen::Matrix4f& motion) const
   {
@@ -430,24 +431,22 @@ registerWithFpfh (const Cloud::Ptr& source, const Eigen::Vector3f& source_sensor
   return r;
 }
 
-/** Whichever of two finished registrations (\a a, \a b) has the better MotionCheck score, with
- * both runs' costs: one pipeline's failures are often the other's
- * successes (SGSoft's and FPFH's descriptors fail on different scans), and the same check on the
- * whole scans that picks among SGSoft's hypotheses (registerWithSGSoftVerified) picks between them.
- * \a kept_first, when given, says whether \a a was kept. */
+/** Whichever of two finished registrations (\a a, \a b) has the better MotionCheck score (the one
+ * found, when only one was), its times the sum of both runs'. SGSoft's and FPFH's descriptors fail
+ * on different scans, and the check that picks among SGSoft's hypotheses
+ * (registerWithSGSoftVerified) also picks between the two pipelines. \a kept_first, when given,
+ * says whether \a a was kept. */
 inline Result
 betterOfTwo (const Cloud::Ptr& source, const Cloud::Ptr& target, const Result& a, const Result& b, const Scale& scale,
              const Sensors* sensors = nullptr, bool* kept_first = nullptr)
 {
-  if (!a.found || !b.found)
-  {
-    if (kept_first)
-      *kept_first = a.found;
-    return a.found ? a : b;
-  }
   const auto start = std::chrono::steady_clock::now ();
-  const MotionCheck check (source, target, scale, sensors);
-  const bool first = check.score (a.motion) >= check.score (b.motion);
+  bool first = a.found;
+  if (a.found && b.found)
+  {
+    const MotionCheck check (source, target, scale, sensors);
+    first = check.score (a.motion) >= check.score (b.motion);
+  }
   if (kept_first)
     *kept_first = first;
   Result r = first ? a : b;
