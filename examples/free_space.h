@@ -5,6 +5,7 @@
 // scan_registration_pipeline.h to judge motions on more than how many points they bring together.
 #pragma once
 
+#include <pcl/common/centroid.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -26,10 +27,9 @@ class SensorDepth
 public:
   SensorDepth (const pcl::PointCloud<pcl::PointXYZ>& scan, const Eigen::Vector3f& sensor, float cell) : origin_ (sensor)
   {
-    Eigen::Vector3f centroid = Eigen::Vector3f::Zero ();
-    for (const auto& p : scan)
-      centroid += p.getVector3fMap ();
-    centroid /= static_cast<float> (std::max<std::size_t> (1, scan.size ()));
+    Eigen::Vector4f mean = Eigen::Vector4f::Zero ();
+    pcl::compute3DCentroid (scan, mean);
+    const Eigen::Vector3f centroid = mean.head<3> ();
     const Eigen::Vector3f axis = (centroid - origin_).normalized ();
     // Any two directions square to the viewing axis: only the grid's cells matter, not its turn.
     const Eigen::Vector3f side = axis.unitOrthogonal (), up = axis.cross (side);

@@ -85,7 +85,9 @@ registerScans (const Cloud::Ptr& source, const Cloud::Ptr& target, const pcl::sg
   const auto fpfh = scan_registration::registerWithFpfh (source_points, sensors.source, target_points, sensors.target, scale);
   bool sgsoft_kept = false;
   auto r = scan_registration::betterOfTwo (source_points, target_points, sgsoft, fpfh, scale, nullptr, &sgsoft_kept);
-  std::cout << "kept " << (sgsoft_kept ? "SGSoft's" : "FPFH's") << " motion\n";
+  const auto seconds = [] (const scan_registration::Result& x) { return x.seconds_features + x.seconds_coarse + x.seconds_icp; };
+  std::cout << "SGSoft " << seconds (sgsoft) << " s, PCL FPFH " << seconds (fpfh) << " s; kept "
+            << (sgsoft_kept ? "SGSoft's" : "FPFH's") << " motion\n";
   return r;
 }
 

@@ -2,6 +2,7 @@
 // free space its sensor saw (examples/free_space.h), which registration checks motions against.
 #include "support/test_shapes.h"
 
+#include <pcl_sgsoft/mesh/pcl_conversions.h>
 #include <pcl_sgsoft/mesh/surface_properties.h>
 #include <pcl_sgsoft/synth/virtual_scanner.h>
 
@@ -112,20 +113,6 @@ TEST (VirtualScanner, TrainingScansAreReproducibleAndSeeMoreFromAllRound)
   }
 }
 
-namespace {
-
-pcl::PointCloud<pcl::PointXYZ>
-asCloud (const Surface& s, const Eigen::Vector3f& shift = Eigen::Vector3f::Zero ())
-{
-  pcl::PointCloud<pcl::PointXYZ> c;
-  for (int i = 0; i < s.numVertices (); ++i)
-    c.push_back (pcl::PointXYZ (static_cast<float> (s.vertices (i, 0)) + shift.x (), static_cast<float> (s.vertices (i, 1)) + shift.y (),
-                                static_cast<float> (s.vertices (i, 2)) + shift.z ()));
-  return c;
-}
-
-} // namespace
-
 TEST (FreeSpace, AScanIsNotInItsOwnFreeSpaceButACopyMovedTowardsOrAlongItIs)
 {
   const double radius = 2.0;
@@ -133,21 +120,24 @@ TEST (FreeSpace, AScanIsNotInItsOwnFreeSpaceButACopyMovedTowardsOrAlongItIs)
   VirtualScanOptions o;
   o.noise = 0.0;
   o.direction = Eigen::Vector3d (0, 0, -1);
-  const auto scan = asCloud (virtualScan (sphere, o).surface);
-  const scan_registration::SensorDepth view (scan, Eigen::Vector3f (0, 0, 40), 0.08f);
-  const Eigen::Matrix4f still = Eigen::Matrix4f::Identity ();
+  const auto scan = toPointCloud (virtualScan (sphere, o).surface);
+  const scan_registration::SensorDepth view (*scan, Eigen::Vector3f (0, 0, 40), 0.08f);
   const float tolerance = 0.1f;
-  EXPECT_LT (view.violations (scan, still, tolerance), 0.01);
+  const auto moved = [] (float x, float z) {
+    Eigen::Matrix4f m = Eigen::Matrix4f::Identity ();
+    m (0, 3) = x;
+    m (2, 3) = z;
+    return m;
+  };
+  EXPECT_LT (view.violations (*scan, moved (0, 0), tolerance), 0.01);
   // The hidden half lies behind what the sensor saw: it says nothing against a motion.
   pcl::PointCloud<pcl::PointXYZ> far_side;
-  for (const auto& p : asCloud (sphere))
+  for (const auto& p : *toPointCloud (sphere))
     if (p.z < -0.2f)
       far_side.push_back (p);
-  EXPECT_LT (view.violations (far_side, still, tolerance), 0.01);
+  EXPECT_LT (view.violations (far_side, moved (0, 0), tolerance), 0.01);
   // Towards the sensor, everything is in front of the surface it saw.
-  EXPECT_GT (view.violations (asCloud (virtualScan (sphere, o).surface, {0, 0, 0.5f}), still, tolerance), 0.95);
+  EXPECT_GT (view.violations (*scan, moved (0, 0.5f), tolerance), 0.95);
   // Slid sideways by a quarter of the radius, the cap stands in front of the sphere or beside it.
-  Eigen::Matrix4f slide = Eigen::Matrix4f::Identity ();
-  slide (0, 3) = 0.5f;
-  EXPECT_GT (view.violations (scan, slide, tolerance), 0.2);
+  EXPECT_GT (view.violations (*scan, moved (0.5f, 0), tolerance), 0.2);
 }
