@@ -11,6 +11,7 @@
 #include <pcl_sgsoft/registration/lifted_map.h>
 
 #include <chrono>
+#include <limits>
 #include <memory>
 
 #include <cstdlib>
@@ -41,6 +42,35 @@ matchFiles (const std::string& source_path, const std::string& target_path, cons
 {
   const auto both = describeFiles ({source_path, target_path}, model, load_options, accept_descriptor_files);
   return matchDescribed (both[0], both[1], model, options, directions);
+}
+
+MatchedShapes
+matchFilesWithTwoModels (const std::string& source_path, const std::string& target_path, const LazyModel& model,
+                         const LazyModel& second, const DenseMapOptions& requested, Directions directions,
+                         const ShapeLoadOptions& load_options)
+{
+  if (!requested.refine)
+    throw std::runtime_error ("a second model needs refined maps (the anchor check weighs them): leave out --raw");
+  DenseMapOptions options = requested;
+  if (!options.consistency.enabled)
+  {
+    options.consistency.enabled = true; // to weigh the two maps, not to repair them
+    options.consistency.repair_above = std::numeric_limits<double>::infinity ();
+  }
+  MatchedShapes first = matchFiles (source_path, target_path, model, options, directions, load_options);
+  MatchedShapes other = matchFiles (source_path, target_path, second, options, directions, load_options);
+  const bool second_kept = other.distortion < first.distortion;
+  MatchedShapes& kept = second_kept ? other : first;
+  kept.seconds_load = first.seconds_load + other.seconds_load;
+  kept.seconds_describe = first.seconds_describe + other.seconds_describe;
+  kept.seconds_match = first.seconds_match + other.seconds_match;
+  kept.seconds_refine = first.seconds_refine + other.seconds_refine;
+  kept.seconds_decision = first.seconds_decision + other.seconds_decision;
+  kept.seconds_consistency = first.seconds_consistency + other.seconds_consistency;
+  kept.notes.push_back ("map of " + (second_kept ? second.path () : model.path ()) + " kept: its anchors keep their distances better (distortion " +
+                        std::to_string (kept.distortion) + " against " +
+                        std::to_string (second_kept ? first.distortion : other.distortion) + ")");
+  return std::move (kept);
 }
 
 namespace {

@@ -60,6 +60,17 @@ matchFiles (const std::string& source_path, const std::string& target_path, cons
             const ShapeLoadOptions& load_options = ShapeLoadOptions (),
             bool accept_descriptor_files = false);
 
+/** matchFiles() with \a model and again with \a second, returning the match whose forward map
+ * keeps the anchors' geodesic distances better (MatchedShapes::distortion, map_consistency.h),
+ * with a note saying which model it came from. The anchor check runs on both maps; it repairs
+ * them only when \a options ask for it. Two model files trained differently fail on different
+ * one-view scans, and a wrong map distorts distances more (docs/BENCHMARKS.md). Both files must
+ * be shape files (descriptor files carry one model's descriptors). */
+MatchedShapes
+matchFilesWithTwoModels (const std::string& source_path, const std::string& target_path, const LazyModel& model,
+                         const LazyModel& second, const pcl::sgsoft::DenseMapOptions& options, Directions directions,
+                         const ShapeLoadOptions& load_options = ShapeLoadOptions ());
+
 /** matchFiles() for shapes already described (the --pairs mode describes each shape once). */
 MatchedShapes
 matchDescribed (const DescribedFile& source, const DescribedFile& target, const LazyModel& model,

@@ -95,6 +95,10 @@ main (int argc, char** argv)
       ->delimiter (',');
   app.add_option ("--radius", method_options.radius, "Support radius of FPFH/SHOT in units of sqrt(area) (0: tuned)");
   app.add_option ("--model", method_options.model_path, "SGSoft model file (default: the shipped default model)");
+  std::string second_model;
+  app.add_option ("--second-model", second_model,
+                  "SGSoft: also map each pair with this model file and keep whichever map keeps the anchors' geodesic "
+                  "distances better (runs the anchor check on both maps)");
   app.add_option ("--threads", method_options.threads, "Threads")->capture_default_str ();
   app.add_option ("--random-rotation", options.random_rotation_seed, "Turn every shape by a random rotation from this seed");
   std::vector<int> partial_views;
@@ -173,6 +177,14 @@ main (int argc, char** argv)
     omp_set_num_threads (method_options.threads);
 #endif
     const auto method = makeDescriptorMethod (method_name, method_options);
+    if (!second_model.empty ())
+    {
+      if (method_name != "sgsoft" || raw)
+        throw std::runtime_error ("--second-model: only with --method sgsoft and refined maps (not --raw)");
+      MethodOptions second = method_options;
+      second.model_path = second_model;
+      options.second_method = makeDescriptorMethod (method_name, second);
+    }
     std::vector<DatasetResult> results;
     for (const auto& dir : datasets)
     {

@@ -1,6 +1,7 @@
 // sgsoft_match SRC TGT [--model FILE] [--map OUT.map] [--scores OUT.txt] [--colors OUTDIR]
 //              [--gt SRC.vts TGT.vts] [--raw] [--zoomout F L S] [--left-right]   (--help lists them)
 // sgsoft_match --pairs PAIRS.tsv [--model FILE] [...]
+// sgsoft_match SCAN TGT --second-model FILE [...]   (two model files, the less distorted map)
 // Dense correspondence between two shapes (meshes or point clouds): one network pass per
 // shape, then each source vertex goes to the target vertex with the most similar descriptor,
 // and the map is refined with the shapes' Laplacian eigenbases (ZoomOut; --raw skips it).
@@ -202,6 +203,11 @@ main (int argc, char** argv)
   auto* pairs = app.add_option ("--pairs", pairs_path, "Match every 'SRC TGT OUT.map' line of this file, "
                                                        "describing each shape once");
   app.add_option ("--model", model_path, "Model file (default: the shipped default model)");
+  std::string second_model_path;
+  auto* second_model = app.add_option (
+      "--second-model", second_model_path,
+      "Also match with this model file and keep the map whose anchors keep their geodesic distances better "
+      "(for one-view scans: models/human_second.sgsoft beside the default model; twice the network time)");
   app.add_option ("--map", out.map, "Write the map: one line per source vertex, its 0-based target vertex");
   app.add_option ("--scores", out.scores, "Write the cosine similarity of each source vertex's match");
   app.add_option ("--colors", out.colors, "Write OUTDIR/source.ply and OUTDIR/target.ply, coloured through the map");
@@ -219,14 +225,24 @@ main (int argc, char** argv)
   return sgsoft_apps::runApp (app, argc, argv, [&] {
     const sgsoft_apps::LazyModel model (model_path);
     if (!pairs_path.empty ())
+    {
+      if (second_model->count () > 0)
+        throw std::runtime_error ("--second-model: not with --pairs (match the pairs one at a time)");
       return matchPairs (pairs_path, model, map_flags);
+    }
     const bool descriptors = isDescriptorFile (source_path) || isDescriptorFile (target_path);
     if (descriptors && (!out.colors.empty () || !out.gt.empty ()))
       throw std::runtime_error ("--colors and --gt need the shapes themselves, not descriptor files");
-    const auto m = sgsoft_apps::matchFiles (source_path, target_path, model, sgsoft_apps::mapOptions (map_flags),
-                                            !out.colors.empty () ? sgsoft_apps::Directions::Both
-                                                                 : sgsoft_apps::Directions::Forward,
-                                            sgsoft_apps::loadOptions (map_flags), true);
+    if (descriptors && second_model->count () > 0)
+      throw std::runtime_error ("--second-model needs the shapes themselves, not descriptor files");
+    const auto directions = !out.colors.empty () ? sgsoft_apps::Directions::Both : sgsoft_apps::Directions::Forward;
+    const auto m = second_model->count () > 0
+                       ? sgsoft_apps::matchFilesWithTwoModels (source_path, target_path, model,
+                                                               sgsoft_apps::LazyModel (second_model_path),
+                                                               sgsoft_apps::mapOptions (map_flags), directions,
+                                                               sgsoft_apps::loadOptions (map_flags))
+                       : sgsoft_apps::matchFiles (source_path, target_path, model, sgsoft_apps::mapOptions (map_flags),
+                                                  directions, sgsoft_apps::loadOptions (map_flags), true);
     printSummary (m, source_path, target_path, model);
     writeOutputs (m, out);
   });

@@ -53,6 +53,27 @@ string(REGEX MATCH "^[0-9]+" target_vertices "${counts}")
 if(NOT n EQUAL target_vertices)
   message(FATAL_ERROR "transferred ${n} labels for ${target_vertices} target vertices")
 endif()
+# Two model files: the map kept is one of the two files' own maps, and a note says whose.
+execute_process(COMMAND ${MATCH} ${A} ${B} --model ${SECOND_MODEL} --map ${WORK}/a_b_second.map RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "sgsoft_match --model ${SECOND_MODEL} failed")
+endif()
+execute_process(COMMAND ${MATCH} ${A} ${B} --second-model ${SECOND_MODEL} --map ${WORK}/a_b_two.map
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc OR NOT out MATCHES "note: map of [^\n]+ kept: its anchors keep their distances better")
+  message(FATAL_ERROR "sgsoft_match --second-model failed or did not say whose map it kept: ${out}${err}")
+endif()
+file(READ ${WORK}/a_b_two.map two)
+file(READ ${WORK}/a_b.map first)
+file(READ ${WORK}/a_b_second.map second)
+if(NOT two STREQUAL first AND NOT two STREQUAL second)
+  message(FATAL_ERROR "sgsoft_match --second-model wrote a map that is neither file's own")
+endif()
+execute_process(COMMAND ${MATCH} ${A} ${B} --second-model ${SECOND_MODEL} --raw RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 1 OR NOT err MATCHES "leave out --raw")
+  message(FATAL_ERROR "sgsoft_match --second-model --raw should be refused in one line, got ${rc}: ${err}")
+endif()
+
 # Any per-vertex values, through a map that sgsoft_match wrote: target line t is the source line
 # the map's line t names, as written (here each source line is "i i" for vertex i).
 execute_process(COMMAND ${MATCH} ${B} ${A} --map ${WORK}/b_a.map RESULT_VARIABLE rc)

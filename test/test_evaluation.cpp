@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <memory>
 #include <fstream>
 #include <set>
 
@@ -34,6 +35,38 @@ public:
     Surface s = surface;
     normalizeToUnitArea (s);
     return s.vertices.cast<float> ();
+  }
+};
+
+/** The oracle for the cosine metric: each vertex's direction from the centroid (the tiny
+ * dataset's shapes are spheres). */
+class CosineOracle : public OracleMethod
+{
+public:
+  DescriptorMatrix
+  compute (const Surface& surface) const override
+  {
+    DescriptorMatrix d = OracleMethod::compute (surface);
+    d.rowwise ().normalize ();
+    return d;
+  }
+  DescriptorMetric
+  metric () const override
+  {
+    return DescriptorMetric::Cosine;
+  }
+};
+
+/** Unit rows that say nothing about the shape: its maps scatter. */
+class NoiseDescriptors : public CosineOracle
+{
+public:
+  DescriptorMatrix
+  compute (const Surface& surface) const override
+  {
+    DescriptorMatrix d = DescriptorMatrix::Random (surface.numVertices (), 8);
+    d.rowwise ().normalize ();
+    return d;
   }
 };
 
@@ -287,4 +320,37 @@ TEST (Evaluation, RefinedRunsReportTheRawMapsFiguresToo)
     some_pair_changed = some_pair_changed || r.pairs[i].mean_error != r.pairs[i].raw_mean_error;
   }
   EXPECT_TRUE (some_pair_changed) << "refinement left every map as it was";
+}
+
+TEST (Evaluation, OfTwoMethodsTheMapThatKeepsTheAnchorsDistancesIsKept)
+{
+  const std::string dir = sgsoft_test::freshDirectory ("tiny_two_methods");
+  sgsoft_test::writeTinyBenchmark (dir + "/data", 3);
+  const auto dataset = BenchmarkDataset::open (dir + "/data");
+  EvaluationOptions o;
+  o.progress = false;
+  o.map.refine = true;
+  o.map.zoomout.initial_size = 4;
+  o.map.zoomout.final_size = 12;
+  const auto alone = evaluate (CosineOracle (), dataset, o);
+  ASSERT_LT (alone.mean_error, 0.01);
+
+  o.second_method = std::make_shared<NoiseDescriptors> ();
+  const auto noise_second = evaluate (CosineOracle (), dataset, o);
+  o.second_method = std::make_shared<CosineOracle> ();
+  const auto noise_first = evaluate (NoiseDescriptors (), dataset, o);
+  ASSERT_EQ (noise_second.pairs.size (), alone.pairs.size ());
+  for (std::size_t i = 0; i < alone.pairs.size (); ++i)
+  {
+    EXPECT_FALSE (noise_second.pairs[i].second_kept) << i;
+    EXPECT_TRUE (noise_first.pairs[i].second_kept) << i;
+    EXPECT_GE (noise_second.pairs[i].distortion, 0.0) << "the anchor check ran";
+  }
+  EXPECT_DOUBLE_EQ (noise_second.mean_error, alone.mean_error);
+  EXPECT_DOUBLE_EQ (noise_first.mean_error, alone.mean_error);
+  EXPECT_EQ (noise_first.second_kept_pairs, static_cast<int> (alone.pairs.size ()));
+  EXPECT_EQ (noise_second.repaired_pairs, 0) << "the check weighs the maps; it repairs only when asked to";
+
+  o.map.refine = false;
+  EXPECT_THROW (evaluate (CosineOracle (), dataset, o), std::invalid_argument) << "the anchor check needs refined maps";
 }

@@ -318,7 +318,7 @@ printProgress (const PairResult& r, const std::string& method, bool refined, std
        << std::fixed << std::setprecision (2) << 100.0 * r.mean_error;
   if (refined)
     line << "  raw " << 100.0 * r.raw_mean_error;
-  line << (r.choice == MapChoice::Mirrored ? "  (mirror chosen)" : "")
+  line << (r.second_kept ? "  (second model's map)" : "") << (r.choice == MapChoice::Mirrored ? "  (mirror chosen)" : "")
        << (r.choice == MapChoice::Combined ? "  (combined chosen)" : "") << (r.repaired ? "  (repaired)" : "") << (r.flipped ? "  (flipped)" : "") << "  ETA "
        << formatEta (elapsed / static_cast<double> (done) * static_cast<double> (total - done));
   std::cerr << line.str () << "\n";
@@ -341,6 +341,7 @@ summarise (DatasetResult& result, const std::vector<double>& errors, const std::
     result.mirrored_pairs += r.choice == MapChoice::Mirrored ? 1 : 0;
     result.combined_pairs += r.choice == MapChoice::Combined ? 1 : 0;
     result.repaired_pairs += r.repaired ? 1 : 0;
+    result.second_kept_pairs += r.second_kept ? 1 : 0;
     if (r.sym_mean_error >= 0)
     {
       ++with_sym;
@@ -361,7 +362,7 @@ evaluate (const DescriptorMethod& method, const BenchmarkDataset& dataset, const
   if (!options.save_maps_dir.empty ())
     fs::create_directories (options.save_maps_dir);
   DatasetResult result;
-  result.method = method.name ();
+  result.method = method.name () + (options.second_method ? " (two model files, the less distorted map)" : "");
   result.dataset = dataset.name;
   if (options.partial_views > 0)
   {
@@ -378,6 +379,18 @@ evaluate (const DescriptorMethod& method, const BenchmarkDataset& dataset, const
   DenseMapOptions map_options = options.map;
   map_options.metric = method.metric ();
   map_options.whole_raw_map = true; // every report gives the raw maps' figures too
+  std::unique_ptr<ShapeStore> second_shapes;
+  if (options.second_method)
+  {
+    if (options.second_method->metric () != method.metric () || !map_options.refine)
+      throw std::invalid_argument ("evaluate: a second method needs the first one's metric and refined maps (the anchor check)");
+    second_shapes = std::make_unique<ShapeStore> (*options.second_method, dataset, options);
+    if (!map_options.consistency.enabled)
+    {
+      map_options.consistency.enabled = true; // to weigh the two maps, not to repair them
+      map_options.consistency.repair_above = std::numeric_limits<double>::infinity ();
+    }
+  }
   std::vector<double> all_errors, all_raw_errors;
   int current_target = -1;
   std::shared_ptr<const DistanceMatrix> target_distances;
@@ -402,12 +415,22 @@ evaluate (const DescriptorMethod& method, const BenchmarkDataset& dataset, const
       current_target = p.target;
     }
     const auto match_start = Clock::now ();
-    const DenseMap map = denseMap (src.shape, tgt.shape, map_options, cachedMirror (src));
-
+    DenseMap map = denseMap (src.shape, tgt.shape, map_options, cachedMirror (src));
     PairResult& r = result.pairs[i];
+    double descriptor_seconds = src.descriptor_seconds + tgt.descriptor_seconds;
+    if (second_shapes)
+    {
+      ShapeData& src2 = second_shapes->source (p.source);
+      ShapeData& tgt2 = (*second_shapes)[p.target];
+      descriptor_seconds += src2.descriptor_seconds + tgt2.descriptor_seconds;
+      DenseMap map2 = denseMap (src2.shape, tgt2.shape, map_options, cachedMirror (src2));
+      r.second_kept = map2.distortion < map.distortion;
+      if (r.second_kept)
+        map = std::move (map2);
+    }
     r.source = dataset.shapes[static_cast<std::size_t> (p.source)].name;
     r.target = tgt_info.name;
-    r.seconds = src.descriptor_seconds + tgt.descriptor_seconds + secondsSince (match_start);
+    r.seconds = descriptor_seconds + secondsSince (match_start);
     const PairLines lines = seenLines (src, tgt);
     const auto errors = geodesicErrors (*target_distances, target_sqrt_area, map.source_to_target, lines.source, lines.target);
     const auto raw_errors = geodesicErrors (*target_distances, target_sqrt_area, map.raw, lines.source, lines.target);

@@ -47,6 +47,7 @@ writeJsonReport (const std::string& path, const std::vector<DatasetResult>& resu
     j["mirrored_pairs"] = r.mirrored_pairs;
     j["combined_pairs"] = r.combined_pairs;
     j["repaired_pairs"] = r.repaired_pairs;
+    j["second_kept_pairs"] = r.second_kept_pairs;
     j["flip_rate"] = r.flip_rate >= 0 ? nlohmann::json (r.flip_rate) : nlohmann::json (nullptr);
     j["median_seconds_per_pair"] = r.median_seconds;
     j["mean_seconds_per_pair"] = r.mean_seconds;
@@ -72,6 +73,7 @@ writeJsonReport (const std::string& path, const std::vector<DatasetResult>& resu
                            {"distortion_before", p.distortion_before >= 0 ? nlohmann::json (p.distortion_before) : nlohmann::json (nullptr)},
                            {"weighed", p.weighed},
                            {"distortion", p.distortion >= 0 ? nlohmann::json (p.distortion) : nlohmann::json (nullptr)},
+                           {"second_kept", p.second_kept},
                            {"seconds", p.seconds}});
     j["per_pair"] = per_pair;
     doc["results"].push_back (j);

@@ -10,6 +10,7 @@
 #include <pcl_sgsoft/synth/virtual_scanner.h>
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,12 @@ struct EvaluationOptions
    * left-right decision); the left-right decision is made only for methods that describe
    * mirror images (see ShapeDescription::mirrored). */
   DenseMapOptions map = plainMapOptions ();
+  /** When set: every pair is also mapped with this method's descriptors (another model file), and
+   * whichever of the two maps keeps the anchors' distances better (the anchor check's
+   * DenseMap::distortion, map_consistency.h) is scored. The check runs on both maps; it repairs
+   * them only when map.consistency asks for it. Two models trained differently fail on different
+   * one-view scans, and a wrong map distorts distances more. */
+  std::shared_ptr<const DescriptorMethod> second_method;
   static DenseMapOptions
   plainMapOptions ()
   {
@@ -76,7 +83,8 @@ struct PairResult
   double distortion_before = -1, distortion = -1; ///< the anchor check's distortions; -1 when not run
   /** The maps the anchor check weighed (the decided one first): error, distortion, orientation. */
   std::vector<std::array<double, 3>> weighed;
-  double seconds = 0.0;        ///< descriptors of both shapes + matching
+  bool second_kept = false;    ///< the second method's map was the less distorted (EvaluationOptions::second_method)
+  double seconds = 0.0;        ///< descriptors of both shapes + matching (both methods' with a second one)
 };
 
 /** \brief All results of one method on one dataset. */
@@ -90,6 +98,7 @@ struct DatasetResult
   int mirrored_pairs = 0;    ///< pairs for which the left-right decision chose the mirrored map
   int combined_pairs = 0;    ///< ... or the region-by-region combination
   int repaired_pairs = 0;    ///< pairs whose map the anchor check repaired
+  int second_kept_pairs = 0; ///< pairs whose second method's map was kept (EvaluationOptions::second_method)
   std::vector<double> thresholds, curve;
   double flip_rate = -1;     ///< fraction of pairs flipped; -1 without mirrored ground truth
   double median_seconds = 0.0, mean_seconds = 0.0;
