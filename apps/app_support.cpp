@@ -57,8 +57,11 @@ matchFilesWithTwoModels (const std::string& source_path, const std::string& targ
     options.consistency.enabled = true; // to weigh the two maps, not to repair them
     options.consistency.repair_above = std::numeric_limits<double>::infinity ();
   }
-  MatchedShapes first = matchFiles (source_path, target_path, model, options, directions, load_options);
-  MatchedShapes other = matchFiles (source_path, target_path, second, options, directions, load_options);
+  const auto both = describeFiles ({source_path, target_path}, model, load_options, false);
+  MatchedShapes first = matchDescribed (both[0], both[1], model, options, directions);
+  const DescribedFile source_again = describedByAnotherModel (both[0], model, second, load_options),
+                      target_again = describedByAnotherModel (both[1], model, second, load_options);
+  MatchedShapes other = matchDescribed (source_again, target_again, second, options, directions);
   const bool second_kept = other.distortion < first.distortion;
   MatchedShapes& kept = second_kept ? other : first;
   kept.seconds_load = first.seconds_load + other.seconds_load;

@@ -2,6 +2,7 @@
 #include "parallel_items.h"
 
 #include <pcl_sgsoft/eval/sgsoft_method.h>
+#include <pcl_sgsoft/model/model_config.h>
 #include <pcl_sgsoft/mesh/surface_io.h>
 #include <pcl_sgsoft/threads.h>
 
@@ -208,6 +209,43 @@ describeFile (const std::string& path, const LazyModel& model, const ShapeLoadOp
   d.model_identity = model.identity ();
   d.seconds_describe = since (t);
   return d;
+}
+
+namespace {
+
+bool
+sameInputs (const ModelConfig& a, const ModelConfig& b)
+{
+  ModelConfig b_inputs_on_a = a;
+  b_inputs_on_a.inputs = b.inputs;
+  return modelConfigToJson (a) == modelConfigToJson (b_inputs_on_a);
+}
+
+} // namespace
+
+DescribedFile
+describedByAnotherModel (const DescribedFile& d, const LazyModel& model, const LazyModel& other,
+                         const ShapeLoadOptions& load_options)
+{
+  if (d.from_descriptor_file)
+    throw std::runtime_error (d.path + ": a descriptor file holds one model's descriptors (give the shape file)");
+  if (!sameInputs (model.config (), other.config ()))
+    return describeFile (d.path, other, load_options, false);
+  const auto t = std::chrono::steady_clock::now ();
+  DescribedFile out = d;
+  out.notes.clear (); // said once, for the first description
+  const auto& network = other.get ();
+  if (d.proxy)
+  {
+    out.proxy_shape.descriptors = network.describe (d.inputs);
+    out.shape.descriptors = liftRows (*d.proxy, out.proxy_shape.descriptors, true);
+  }
+  else
+    out.shape.descriptors = network.describe (d.inputs);
+  out.model_identity = other.identity ();
+  out.seconds_load = out.seconds_proxy = 0;
+  out.seconds_describe = since (t);
+  return out;
 }
 
 std::vector<DescribedFile>

@@ -109,6 +109,13 @@ DescribedFile
 describeFile (const std::string& path, const LazyModel& model, const ShapeLoadOptions& load_options,
               bool accept_descriptor_files = true);
 
+/** \a d (a shape file described by \a model) described by \a other too: its network inputs are
+ * reused when both models read the same inputs (the network pass is then all it costs), else
+ * the file is described again. \throws std::runtime_error for a descriptor file */
+DescribedFile
+describedByAnotherModel (const DescribedFile& d, const LazyModel& model, const LazyModel& other,
+                         const ShapeLoadOptions& load_options);
+
 /** Shapes described side by side: each description runs about two threads (its input stages)
  * and waits on its single-threaded network part of the time, so two at a time keep two cores
  * busy; one per two cores on larger machines. */

@@ -28,6 +28,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -106,6 +107,42 @@ median (std::vector<double> v)
   return v[v.size () / 2];
 }
 
+/** Measures of how well \a motion lays \a source onto \a target, for studying how a finished
+ * motion should be chosen (--candidates): the fraction of source points within 1, 1/2 and 1/4 of
+ * \a inlier of a target point, the same from the target's side, and the mean distance of those
+ * within \a inlier. */
+std::vector<double>
+choiceMeasures (const Cloud::Ptr& source, const Cloud::Ptr& target, const pcl::KdTreeFLANN<pcl::PointXYZ>& target_tree,
+                const pcl::KdTreeFLANN<pcl::PointXYZ>& source_tree, const Eigen::Matrix4f& motion, float inlier)
+{
+  auto nearest = [] (const Cloud& points, const pcl::KdTreeFLANN<pcl::PointXYZ>& tree, const Eigen::Matrix4f& m) {
+    std::vector<double> d;
+    std::vector<int> index (1);
+    std::vector<float> squared (1);
+    for (const auto& p : points)
+    {
+      pcl::PointXYZ q;
+      q.getVector3fMap () = m.topLeftCorner<3, 3> () * p.getVector3fMap () + m.topRightCorner<3, 1> ();
+      d.push_back (tree.nearestKSearch (q, 1, index, squared) == 1 ? std::sqrt (squared[0]) : 1e9);
+    }
+    return d;
+  };
+  const std::vector<double> forward = nearest (*source, target_tree, motion),
+                            backward = nearest (*target, source_tree, motion.inverse ());
+  auto within = [] (const std::vector<double>& d, double limit) {
+    return static_cast<double> (std::count_if (d.begin (), d.end (), [&] (double x) { return x <= limit; })) /
+           static_cast<double> (std::max<std::size_t> (d.size (), 1));
+  };
+  double sum = 0;
+  std::size_t n = 0;
+  for (double x : forward)
+    if (x <= inlier)
+      sum += x, ++n;
+  return {within (forward, inlier),       within (forward, 0.5 * inlier),  within (forward, 0.25 * inlier),
+          within (backward, inlier),      within (backward, 0.5 * inlier), within (backward, 0.25 * inlier),
+          n ? sum / static_cast<double> (n) / inlier : 1.0};
+}
+
 struct Tally
 {
   std::vector<double> rotation, translation, seconds, right_fraction;
@@ -138,6 +175,10 @@ main (int argc, char** argv)
   bool prerejective = false, verified = false, from_truth = false, free_space = false;
   double start_off = 0;
   int verify = 10;
+  std::string candidates_csv;
+  app.add_option ("--candidates", candidates_csv,
+                  "With --sgsoft-verified: write every finished motion of verified SGSoft (default model) and FPFH with "
+                  "its errors and measures of fit to this CSV, for studying how to choose among them");
   app.add_option ("--verify", verify, "With --sgsoft-verified: RANSAC hypotheses checked on the whole scans")
       ->check (CLI::PositiveNumber)
       ->capture_default_str ();
@@ -168,6 +209,15 @@ main (int argc, char** argv)
     std::normal_distribution<double> gauss (0.0, 1.0);
     std::map<std::string, Tally> tally;
     std::vector<double> overlaps;
+    std::ofstream candidates_out;
+    if (!candidates_csv.empty ())
+    {
+      candidates_out.open (candidates_csv);
+      if (!candidates_out)
+        throw std::runtime_error (candidates_csv + ": cannot be written");
+      candidates_out << "pair,pipeline,rank,rotation_deg,translation_pct,success,free_space,"
+                        "fwd_1,fwd_half,fwd_quarter,bwd_1,bwd_half,bwd_quarter,mean_inlier_distance\n";
+    }
     for (int p = 0; p < pairs; ++p)
     {
       char name[32];
@@ -198,6 +248,7 @@ main (int argc, char** argv)
       scale.icp_distance = static_cast<float> (icp * unit);
       scale.normal_radius = static_cast<float> (normal_radius * unit);
       scale.feature_radius = static_cast<float> (feature_radius * unit);
+      scale.check_distance = static_cast<float> (inlier / 4.0 * unit);
 
       std::cout << "[" << p + 1 << "/" << pairs << "] " << name << " " << source->size () << " -> " << target->size ()
                 << " points, overlap " << std::fixed << std::setprecision (2) << scans.overlap << ":";
@@ -248,11 +299,14 @@ main (int argc, char** argv)
         score (method, scan_registration::registerWithSGSoft (source, target, model, scale));
       const scan_registration::Sensors sensors{sensor_b, sensor_a};
       std::map<std::string, scan_registration::Result> verified_results, free_space_results;
+      std::vector<Eigen::Matrix4f> polished;
       if (verified)
         for (const auto& [method, model] : models)
         {
-          score (method + " + verified", verified_results[method] = scan_registration::registerWithSGSoftVerified (
-                                             source, target, model, scale, static_cast<std::size_t> (verify)));
+          score (method + " + verified",
+                 verified_results[method] = scan_registration::registerWithSGSoftVerified (
+                     source, target, model, scale, static_cast<std::size_t> (verify), nullptr,
+                     method == "SGSoft human" && candidates_out.is_open () ? &polished : nullptr));
           if (free_space)
             score (method + " + verified with free space",
                    free_space_results[method] = scan_registration::registerWithSGSoftVerified (
@@ -263,6 +317,28 @@ main (int argc, char** argv)
           score (method + " + prerejective", scan_registration::registerWithSGSoftPrerejective (source, target, model, scale));
       const auto fpfh = scan_registration::registerWithFpfh (source, sensor_b, target, sensor_a, scale);
       score ("PCL FPFH", fpfh);
+      if (candidates_out.is_open ())
+      {
+        pcl::KdTreeFLANN<pcl::PointXYZ> target_tree, source_tree;
+        target_tree.setInputCloud (target);
+        source_tree.setInputCloud (source);
+        const scan_registration::MotionCheck with_sensors (source, target, scale, &sensors),
+            without (source, target, scale);
+        auto row = [&] (const std::string& pipeline, std::size_t rank, const Eigen::Matrix4f& m) {
+          const double rot = rotationErrorDegrees (m, truth);
+          const double trans = (m.topRightCorner<3, 1> () - truth.topRightCorner<3, 1> ()).norm () / diagonal;
+          candidates_out << p << "," << pipeline << "," << rank << "," << rot << "," << 100 * trans << ","
+                         << (rot < 5.0 && trans < 0.02) << "," << with_sensors.score (m) - without.score (m);
+          for (double v : choiceMeasures (source, target, target_tree, source_tree, m, scale.inlier_distance))
+            candidates_out << "," << v;
+          candidates_out << "\n";
+        };
+        for (std::size_t k = 0; k < polished.size (); ++k)
+          row ("sgsoft", k, polished[k]);
+        if (fpfh.found)
+          row ("fpfh", 0, fpfh.motion);
+        candidates_out.flush ();
+      }
       for (const auto& [method, result] : verified_results)
         score (method + " + verified, or FPFH", scan_registration::betterOfTwo (source, target, result, fpfh, scale));
       for (const auto& [method, result] : free_space_results)

@@ -55,6 +55,7 @@ scaleFor (const Cloud& cloud, float& leaf)
   leaf = 0.015f * unit;
   scan_registration::Scale s;
   s.inlier_distance = s.icp_distance = 0.02f * unit;
+  s.check_distance = 0.005f * unit;
   return s;
 }
 

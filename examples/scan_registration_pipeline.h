@@ -45,6 +45,11 @@ struct Scale
   float icp_distance = 0.03f;    ///< ICP: pairs farther apart than this are ignored
   float normal_radius = 0.03f;   ///< FPFH: normal estimation radius
   float feature_radius = 0.10f;  ///< FPFH: histogram radius
+  /** MotionCheck: a point within this of the other scan counts as laid onto it. A quarter of the
+   * inlier distance: a motion that slides one scan a few millimetres along the other still brings
+   * most points within the inlier distance, but fewer within this (chosen on training pairs,
+   * docs/RESEARCH.md 2026-12-24). */
+  float check_distance = 0.0075f;
 };
 
 /** A rigid motion that takes the source scan onto the target scan, and what it cost. */
@@ -221,7 +226,7 @@ public:
     }
   }
 
-  /** The fraction of source points \a motion brings within the inlier distance of the target, less,
+  /** The fraction of source points \a motion brings within Scale::check_distance of the target, less,
    * when the sensors are known, the fraction of each scan it puts in the other's free space
    * (SensorDepth::violations, tolerance twice the inlier distance). Where two scans overlap
    * little, the overlap alone can prefer a motion that slides one a little along the other, since
@@ -230,7 +235,7 @@ public:
   double
   score (const Eigen::Matrix4f& motion) const
   {
-    double s = overlapFraction (*source_, tree_, motion, scale_.inlier_distance);
+    double s = overlapFraction (*source_, tree_, motion, scale_.check_distance);
     if (target_view_ && source_view_)
     {
       const float tolerance = 2.0f * scale_.inlier_distance;
@@ -317,10 +322,12 @@ bestHypotheses (const Cloud& source, const Cloud& target, const pcl::Corresponde
  * hypotheses are checked on the whole scans: each of the \a verify best is polished by ICP, and the
  * one with the best MotionCheck score wins (with \a sensors, free space counts against it). A wrong
  * motion can explain as many descriptor matches as the right one (a body has two arms); it
- * rarely lays as much of one scan onto the other. */
+ * rarely lays as much of one scan onto the other. \a polished_hypotheses, when given, receives
+ * every polished hypothesis, best RANSAC hypothesis first (for studying the choice). */
 inline Result
 registerWithSGSoftVerified (const Cloud::Ptr& source, const Cloud::Ptr& target, const pcl::sgsoft::SGSoftModel::ConstPtr& model,
-                            const Scale& scale, std::size_t verify = 10, const Sensors* sensors = nullptr)
+                            const Scale& scale, std::size_t verify = 10, const Sensors* sensors = nullptr,
+                            std::vector<Eigen::Matrix4f>* polished_hypotheses = nullptr)
 {
   Result r;
   const auto [source_features, target_features] = sgsoftFeatures (source, target, model, r);
@@ -338,6 +345,8 @@ registerWithSGSoftVerified (const Cloud::Ptr& source, const Cloud::Ptr& target, 
   for (const auto& h : hypotheses)
   {
     const Eigen::Matrix4f polished = icpPolish (source, target, h.motion, scale.icp_distance);
+    if (polished_hypotheses)
+      polished_hypotheses->push_back (polished);
     const double score = check.score (polished);
     if (score > best)
     {

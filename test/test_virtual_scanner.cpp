@@ -1,12 +1,13 @@
-// The virtual scanner: what one viewpoint sees of a mesh, with each return's source vertex; and the
-// free space its sensor saw (examples/free_space.h), which registration checks motions against.
+// The virtual scanner: what one viewpoint sees of a mesh, with each return's source vertex; the
+// free space its sensor saw (examples/free_space.h), and the check that scan registration chooses
+// motions by (examples/scan_registration_pipeline.h).
 #include "support/test_shapes.h"
 
 #include <pcl_sgsoft/mesh/pcl_conversions.h>
 #include <pcl_sgsoft/mesh/surface_properties.h>
 #include <pcl_sgsoft/synth/virtual_scanner.h>
 
-#include "../examples/free_space.h"
+#include "../examples/scan_registration_pipeline.h"
 
 #include <gtest/gtest.h>
 
@@ -140,4 +141,27 @@ TEST (FreeSpace, AScanIsNotInItsOwnFreeSpaceButACopyMovedTowardsOrAlongItIs)
   EXPECT_GT (view.violations (*scan, moved (0, 0.5f), tolerance), 0.95);
   // Slid sideways by a quarter of the radius, the cap stands in front of the sphere or beside it.
   EXPECT_GT (view.violations (*scan, moved (0.5f, 0), tolerance), 0.2);
+}
+
+TEST (MotionCheck, ASlideWithinTheInlierDistanceScoresBelowTheTrueMotion)
+{
+  const Surface sphere = sgsoft_test::makeSphere (3000, 2.0);
+  VirtualScanOptions o;
+  o.noise = 0.0;
+  o.direction = Eigen::Vector3d (0, 0, -1);
+  const auto target = toPointCloud (virtualScan (sphere, o).surface);
+  o.direction = Eigen::Vector3d (0.15, 0, -1).normalized (); // other rays, nearly the same cap
+  const auto source = toPointCloud (virtualScan (sphere, o).surface);
+  scan_registration::Scale scale;
+  scale.inlier_distance = 0.1f;
+  scale.check_distance = 0.025f;
+  const scan_registration::MotionCheck check (source, target, scale);
+  Eigen::Matrix4f slid = Eigen::Matrix4f::Identity ();
+  slid (2, 3) = 0.05f; // towards the sensor, by half the inlier distance
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+  tree.setInputCloud (target);
+  // Counted within the inlier distance, the slid motion lays the scans together as well as the true one.
+  EXPECT_GT (scan_registration::overlapFraction (*source, tree, slid, scale.inlier_distance), 0.9);
+  EXPECT_GT (check.score (Eigen::Matrix4f::Identity ()), 0.85);
+  EXPECT_LT (check.score (slid), 0.6);
 }
