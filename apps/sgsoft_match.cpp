@@ -207,7 +207,7 @@ main (int argc, char** argv)
   auto* second_model = app.add_option (
       "--second-model", second_model_path,
       "Also match with this model file and keep the map whose anchors keep their geodesic distances better "
-      "(for one-view scans: models/human_second.sgsoft beside the default model; twice the network time)");
+      "(for scans: models/human_second.sgsoft beside the default model; a second network pass per shape)");
   app.add_option ("--map", out.map, "Write the map: one line per source vertex, its 0-based target vertex");
   app.add_option ("--scores", out.scores, "Write the cosine similarity of each source vertex's match");
   app.add_option ("--colors", out.colors, "Write OUTDIR/source.ply and OUTDIR/target.ply, coloured through the map");
