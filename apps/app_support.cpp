@@ -1,5 +1,6 @@
 #include "app_support.h"
 #include "described_files.h"
+#include "cli.h"
 
 #include <pcl_sgsoft/eval/benchmark_dataset.h>
 #include <pcl_sgsoft/eval/evaluation.h>
@@ -62,7 +63,10 @@ matchFilesWithTwoModels (const std::string& source_path, const std::string& targ
   const DescribedFile source_again = describedByAnotherModel (both[0], model, second, load_options),
                       target_again = describedByAnotherModel (both[1], model, second, load_options);
   MatchedShapes other = matchDescribed (source_again, target_again, second, options, directions);
-  const bool second_kept = other.distortion < first.distortion;
+  const auto distortion = [&] (const MatchedShapes& m) {
+    return directions == Directions::Backward ? m.backward_distortion : m.distortion;
+  };
+  const bool second_kept = distortion (other) < distortion (first);
   MatchedShapes& kept = second_kept ? other : first;
   kept.seconds_load = first.seconds_load + other.seconds_load;
   kept.seconds_describe = first.seconds_describe + other.seconds_describe;
@@ -71,9 +75,23 @@ matchFilesWithTwoModels (const std::string& source_path, const std::string& targ
   kept.seconds_decision = first.seconds_decision + other.seconds_decision;
   kept.seconds_consistency = first.seconds_consistency + other.seconds_consistency;
   kept.notes.push_back ("map of " + (second_kept ? second.path () : model.path ()) + " kept: its anchors keep their distances better (distortion " +
-                        std::to_string (kept.distortion) + " against " +
-                        std::to_string (second_kept ? first.distortion : other.distortion) + ")");
+                        std::to_string (distortion (kept)) + " against " +
+                        std::to_string (distortion (second_kept ? first : other)) + ")");
   return std::move (kept);
+}
+
+MatchedShapes
+matchFilesAsAsked (const std::string& source_path, const std::string& target_path, const LazyModel& model,
+                   const MapFlags& flags, Directions directions, bool accept_descriptor_files)
+{
+  if (flags.second_model.empty ())
+    return matchFiles (source_path, target_path, model, mapOptions (flags), directions, loadOptions (flags),
+                       accept_descriptor_files);
+  for (const std::string& path : {source_path, target_path})
+    if (isDescriptorFile (path))
+      throw std::runtime_error (path + ": --second-model needs the shape file, not a descriptor file");
+  return matchFilesWithTwoModels (source_path, target_path, model, LazyModel (flags.second_model), mapOptions (flags),
+                                  directions, loadOptions (flags));
 }
 
 namespace {
@@ -187,7 +205,11 @@ matchDescribed (const DescribedFile& source, const DescribedFile& target, const 
                             .dot (target.shape.descriptors.row (m.source_to_target[i]));
   }
   if (directions != Directions::Forward)
-    m.target_to_source = mapOf (target, source, own_target, own_source).source_to_target;
+  {
+    DenseMap backward = mapOf (target, source, own_target, own_source);
+    m.target_to_source = std::move (backward.source_to_target);
+    m.backward_distortion = backward.distortion;
+  }
   return m;
 }
 

@@ -34,6 +34,7 @@ struct MatchedShapes
   double orientation = 0;                                  // mapOrientation() score of source_to_target
   bool consistency_checked = false, repaired = false; // the anchor check ran / replaced the map
   double distortion_before = 0, distortion = 0;      // its distortions of the decided and returned maps
+  double backward_distortion = 0;                    // the returned target_to_source map's (when checked)
   double seconds_load = 0, seconds_describe = 0, seconds_match = 0, seconds_refine = 0, seconds_decision = 0, seconds_consistency = 0;
   double seconds_proxy = 0; // building working proxies and lifting descriptors (inside seconds_describe)
   double seconds_lift = 0;  // carrying proxy maps to every vertex
@@ -61,7 +62,8 @@ matchFiles (const std::string& source_path, const std::string& target_path, cons
             bool accept_descriptor_files = false);
 
 /** matchFiles() with \a model and again with \a second, returning the match whose forward map
- * keeps the anchors' geodesic distances better (MatchedShapes::distortion, map_consistency.h),
+ * keeps the anchors' geodesic distances better (MatchedShapes::distortion, map_consistency.h; the
+ * backward map's for Directions::Backward),
  * with a note saying which model it came from. The anchor check runs on both maps; it repairs
  * them only when \a options ask for it. Two model files trained differently fail on different
  * one-view scans, and a wrong map distorts distances more (docs/BENCHMARKS.md). Both files must
@@ -70,6 +72,14 @@ MatchedShapes
 matchFilesWithTwoModels (const std::string& source_path, const std::string& target_path, const LazyModel& model,
                          const LazyModel& second, const pcl::sgsoft::DenseMapOptions& options, Directions directions,
                          const ShapeLoadOptions& load_options = ShapeLoadOptions ());
+
+struct MapFlags;
+
+/** matchFiles() with the options \a flags ask for, or matchFilesWithTwoModels() when they name a
+ * second model (which takes shape files only). */
+MatchedShapes
+matchFilesAsAsked (const std::string& source_path, const std::string& target_path, const LazyModel& model,
+                   const MapFlags& flags, Directions directions, bool accept_descriptor_files = false);
 
 /** matchFiles() for shapes already described (the --pairs mode describes each shape once). */
 MatchedShapes

@@ -131,6 +131,16 @@ addMapOptions (CLI::App& app, MapFlags& flags)
 }
 
 void
+addSecondModelOption (CLI::App& app, MapFlags& flags)
+{
+  app.add_option ("--second-model", flags.second_model,
+                  "Also match with this model file and keep the map whose anchors keep their geodesic distances "
+                  "better (for scans: models/human_second.sgsoft beside the default model; a second network pass "
+                  "per shape)")
+      ->group ("Map refinement");
+}
+
+void
 addLoadOptions (CLI::App& app, MapFlags& flags)
 {
   app.add_flag ("--largest-component", flags.largest_component,

@@ -33,11 +33,17 @@ struct MapFlags
   bool largest_component = false;
   std::size_t max_vertices = pcl::sgsoft::kDefaultMaxVertices;
   int working_resolution = pcl::sgsoft::WorkingResolutionOptions ().vertices;
+  std::string second_model; ///< --second-model (addSecondModelOption); empty: one model
 };
 
 /** Adds the MapFlags options to \a app, in an option group of their own. */
 void
 addMapOptions (CLI::App& app, MapFlags& flags);
+
+/** Adds --second-model FILE (MapFlags::second_model), for the apps that match two shape files
+ * (matchFilesAsAsked()). */
+void
+addSecondModelOption (CLI::App& app, MapFlags& flags);
 
 /** Adds only the loading options of MapFlags (--largest-component, --max-vertices, --working-resolution). */
 void

@@ -49,6 +49,7 @@ main (int argc, char** argv)
                   "Take the correspondence from this map instead of making it: one line per target vertex naming its "
                   "source vertex, as 'sgsoft_match TGT_REST SRC_REST --map FILE' writes it");
   sgsoft_apps::addMapOptions (app, map_flags);
+  sgsoft_apps::addSecondModelOption (app, map_flags);
   return sgsoft_apps::runApp (app, argc, argv, [&] {
     const bool ply = writesPly (out_path);
     const Surface source_rest = loadSurface (source_rest_path), source_posed = loadSurface (source_posed_path);
@@ -69,8 +70,8 @@ main (int argc, char** argv)
     else
     {
       const sgsoft_apps::LazyModel model (model_path);
-      auto m = sgsoft_apps::matchFiles (source_rest_path, target_path, model, sgsoft_apps::mapOptions (map_flags),
-                                        sgsoft_apps::Directions::Backward, sgsoft_apps::loadOptions (map_flags));
+      auto m = sgsoft_apps::matchFilesAsAsked (source_rest_path, target_path, model, map_flags,
+                                               sgsoft_apps::Directions::Backward);
       for (const auto& note : m.notes)
         std::cout << "note: " << note << "\n";
       // The map indexes the source as matchFiles loaded it: a loading option that removed

@@ -203,11 +203,6 @@ main (int argc, char** argv)
   auto* pairs = app.add_option ("--pairs", pairs_path, "Match every 'SRC TGT OUT.map' line of this file, "
                                                        "describing each shape once");
   app.add_option ("--model", model_path, "Model file (default: the shipped default model)");
-  std::string second_model_path;
-  auto* second_model = app.add_option (
-      "--second-model", second_model_path,
-      "Also match with this model file and keep the map whose anchors keep their geodesic distances better "
-      "(for scans: models/human_second.sgsoft beside the default model; a second network pass per shape)");
   app.add_option ("--map", out.map, "Write the map: one line per source vertex, its 0-based target vertex");
   app.add_option ("--scores", out.scores, "Write the cosine similarity of each source vertex's match");
   app.add_option ("--colors", out.colors, "Write OUTDIR/source.ply and OUTDIR/target.ply, coloured through the map");
@@ -218,6 +213,7 @@ main (int argc, char** argv)
       ->check (CLI::PositiveNumber)
       ->needs ("--gt");
   sgsoft_apps::addMapOptions (app, map_flags);
+  sgsoft_apps::addSecondModelOption (app, map_flags);
   app.callback ([&] {
     if (pairs->count () == 0 && (source_path.empty () || target_path.empty ()))
       throw CLI::ValidationError ("SRC TGT", "two shapes are needed (or --pairs FILE)");
@@ -226,23 +222,17 @@ main (int argc, char** argv)
     const sgsoft_apps::LazyModel model (model_path);
     if (!pairs_path.empty ())
     {
-      if (second_model->count () > 0)
+      if (!map_flags.second_model.empty ())
         throw std::runtime_error ("--second-model: not with --pairs (match the pairs one at a time)");
       return matchPairs (pairs_path, model, map_flags);
     }
     const bool descriptors = isDescriptorFile (source_path) || isDescriptorFile (target_path);
     if (descriptors && (!out.colors.empty () || !out.gt.empty ()))
       throw std::runtime_error ("--colors and --gt need the shapes themselves, not descriptor files");
-    if (descriptors && second_model->count () > 0)
-      throw std::runtime_error ("--second-model needs the shapes themselves, not descriptor files");
-    const auto directions = !out.colors.empty () ? sgsoft_apps::Directions::Both : sgsoft_apps::Directions::Forward;
-    const auto m = second_model->count () > 0
-                       ? sgsoft_apps::matchFilesWithTwoModels (source_path, target_path, model,
-                                                               sgsoft_apps::LazyModel (second_model_path),
-                                                               sgsoft_apps::mapOptions (map_flags), directions,
-                                                               sgsoft_apps::loadOptions (map_flags))
-                       : sgsoft_apps::matchFiles (source_path, target_path, model, sgsoft_apps::mapOptions (map_flags),
-                                                  directions, sgsoft_apps::loadOptions (map_flags), true);
+    const auto m = sgsoft_apps::matchFilesAsAsked (source_path, target_path, model, map_flags,
+                                                   !out.colors.empty () ? sgsoft_apps::Directions::Both
+                                                                        : sgsoft_apps::Directions::Forward,
+                                                   true);
     printSummary (m, source_path, target_path, model);
     writeOutputs (m, out);
   });

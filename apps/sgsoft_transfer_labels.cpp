@@ -132,6 +132,7 @@ main (int argc, char** argv)
   app.add_option ("--colors", colors_path,
                   "Write the target as PLY, coloured by label (one integer per line) or by the values (three 0-255 values)");
   sgsoft_apps::addMapOptions (app, map_flags);
+  sgsoft_apps::addSecondModelOption (app, map_flags);
   return sgsoft_apps::runApp (app, argc, argv, [&] {
     const VertexValues values = readVertexValues (values_path);
     Surface target;
@@ -146,8 +147,9 @@ main (int argc, char** argv)
     else
     {
       const sgsoft_apps::LazyModel model (model_path);
-      auto m = sgsoft_apps::matchFiles (source_path, target_path, model, sgsoft_apps::mapOptions (map_flags),
-                                        sgsoft_apps::Directions::Backward, sgsoft_apps::loadOptions (map_flags));
+      auto m = sgsoft_apps::matchFilesAsAsked (source_path, target_path, model, map_flags, sgsoft_apps::Directions::Backward);
+      for (const auto& note : m.notes)
+        std::cout << "note: " << note << "\n";
       source_vertices = m.source.numVertices ();
       target = std::move (m.target);
       rows = std::move (m.target_to_source);

@@ -124,6 +124,7 @@ main (int argc, char** argv)
   app.add_option ("--screenshot", screenshot, "Render to this PNG instead of opening a window (headless: under xvfb-run)");
   app.add_option ("--size", size, "Image or window size W H")->expected (2);
   sgsoft_apps::addMapOptions (app, map_flags);
+  sgsoft_apps::addSecondModelOption (app, map_flags);
   return sgsoft_apps::runApp (app, argc, argv, [&] {
     if (!sgsoft_apps::ensureDisplay (argc, argv))
       throw std::runtime_error ("no X display and no xvfb-run: install xvfb (scripts/install-deps.sh) or set DISPLAY");
@@ -132,9 +133,8 @@ main (int argc, char** argv)
     if (!map_path.empty ())
       m = shapesWithMapFile (source_path, target_path, map_path);
     else
-      m = sgsoft_apps::matchFiles (source_path, target_path, sgsoft_apps::LazyModel (model_path),
-                                   sgsoft_apps::mapOptions (map_flags),
-                                   sgsoft_apps::Directions::Both, sgsoft_apps::loadOptions (map_flags));
+      m = sgsoft_apps::matchFilesAsAsked (source_path, target_path, sgsoft_apps::LazyModel (model_path), map_flags,
+                                          sgsoft_apps::Directions::Both);
 
     std::vector<SceneShape> shapes (2);
     shapes[0].surface = m.source;

@@ -63,6 +63,20 @@ execute_process(COMMAND ${MATCH} ${A} ${B} --second-model ${SECOND_MODEL} --map 
 if(rc OR NOT out MATCHES "note: map of [^\n]+ kept: its anchors keep their distances better")
   message(FATAL_ERROR "sgsoft_match --second-model failed or did not say whose map it kept: ${out}${err}")
 endif()
+# The same for the backward map that label transfer reads.
+execute_process(COMMAND ${TRANSFER} ${A} ${DATA}/human_a.labels ${B} ${WORK}/b_second.labels --model ${SECOND_MODEL}
+                RESULT_VARIABLE rc1)
+execute_process(COMMAND ${TRANSFER} ${A} ${DATA}/human_a.labels ${B} ${WORK}/b_two.labels --second-model ${SECOND_MODEL}
+                RESULT_VARIABLE rc2 OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc1 OR rc2 OR NOT out MATCHES "kept: its anchors keep their distances better")
+  message(FATAL_ERROR "sgsoft_transfer_labels --second-model failed or did not say whose map it kept: ${out}${err}")
+endif()
+file(READ ${WORK}/b.labels labels_first)
+file(READ ${WORK}/b_second.labels labels_second)
+file(READ ${WORK}/b_two.labels labels_two)
+if(NOT labels_two STREQUAL labels_first AND NOT labels_two STREQUAL labels_second)
+  message(FATAL_ERROR "sgsoft_transfer_labels --second-model wrote labels that are neither file's own")
+endif()
 file(READ ${WORK}/a_b_two.map two)
 file(READ ${WORK}/a_b.map first)
 file(READ ${WORK}/a_b_second.map second)
