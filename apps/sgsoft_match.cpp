@@ -47,7 +47,7 @@ struct Outputs
 
 void
 printSummary (const sgsoft_apps::MatchedShapes& m, const std::string& source_path, const std::string& target_path,
-              const sgsoft_apps::LazyModel& model)
+              const sgsoft_apps::LazyModel& model, const std::string& second_model)
 {
   const auto describeSide = [] (const std::string& path, const Surface& s, std::size_t rows) {
     std::ostringstream line;
@@ -58,7 +58,7 @@ printSummary (const sgsoft_apps::MatchedShapes& m, const std::string& source_pat
       line << " (point cloud)";
     return line.str ();
   };
-  std::cout << "model " << model.path () << "\n"
+  std::cout << "model " << model.path () << (second_model.empty () ? std::string () : ", second model " + second_model) << "\n"
             << "source " << describeSide (source_path, m.source, m.source_file_index.size ()) << "\n"
             << "target " << describeSide (target_path, m.target, m.target_file_index.size ()) << "\n"
             << "time: load " << m.seconds_load << " s, descriptors " << m.seconds_describe << " s";
@@ -233,7 +233,7 @@ main (int argc, char** argv)
                                                    !out.colors.empty () ? sgsoft_apps::Directions::Both
                                                                         : sgsoft_apps::Directions::Forward,
                                                    true);
-    printSummary (m, source_path, target_path, model);
+    printSummary (m, source_path, target_path, model, map_flags.second_model);
     writeOutputs (m, out);
   });
 }
