@@ -113,6 +113,11 @@ main (int argc, char** argv)
                   "looks at the front; 90, 180, 270 give other scans of the same shapes)")
       ->check (CLI::Range (-360.0, 360.0))
       ->capture_default_str ();
+  app.add_option ("--working-resolution", options.working.vertices,
+                  "Shapes with more vertices (a scan of several views) are described through a proxy of this many "
+                  "and matched through it, as the apps do (0: describe every shape as it is)")
+      ->capture_default_str ()
+      ->check (CLI::NonNegativeNumber);
   app.add_flag ("--quiet", quiet, "No progress lines");
   const std::string group = "Map refinement (every report also gives the raw maps' figures)";
   bool raw = false;

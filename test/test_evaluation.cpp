@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 #include <fstream>
@@ -353,4 +354,40 @@ TEST (Evaluation, OfTwoMethodsTheMapThatKeepsTheAnchorsDistancesIsKept)
 
   o.map.refine = false;
   EXPECT_THROW (evaluate (CosineOracle (), dataset, o), std::invalid_argument) << "the anchor check needs refined maps";
+}
+
+TEST (Evaluation, ShapesAboveTheWorkingResolutionAreDescribedAndMatchedThroughProxies)
+{
+  // Remembers the largest shape it was asked to describe.
+  class Sizes : public OracleMethod
+  {
+  public:
+    DescriptorMatrix
+    compute (const Surface& surface) const override
+    {
+      largest = std::max (largest, surface.numVertices ());
+      return OracleMethod::compute (surface);
+    }
+    mutable int largest = 0;
+  };
+  const std::string dir = sgsoft_test::freshDirectory ("tiny_proxies");
+  sgsoft_test::writeTinyBenchmark (dir + "/data", 3);
+  const auto dataset = BenchmarkDataset::open (dir + "/data");
+  EvaluationOptions o;
+  o.progress = false;
+  o.working.vertices = 0;
+  Sizes whole;
+  const auto as_they_are = evaluate (whole, dataset, o);
+  EXPECT_EQ (whole.largest, 400);
+  EXPECT_NEAR (as_they_are.mean_error, 0.0, 1e-9);
+
+  o.working.vertices = 150;
+  Sizes proxied;
+  const auto through_proxies = evaluate (proxied, dataset, o);
+  EXPECT_LT (proxied.largest, 250) << "the method saw the proxies";
+  ASSERT_EQ (through_proxies.pairs.size (), as_they_are.pairs.size ());
+  // Carried back to every vertex, the oracle's proxy maps land next to the true points.
+  EXPECT_LT (through_proxies.mean_error, 0.05);
+  for (const auto& p : through_proxies.pairs)
+    EXPECT_EQ (p.points, as_they_are.pairs.front ().points) << "every ground-truth point is scored";
 }

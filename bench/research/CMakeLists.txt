@@ -31,3 +31,7 @@ target_link_libraries(scan_sides PRIVATE pcl_sgsoft)
 # Whether the orientation score separates right maps from mirrored ones on meshes, clouds and scans.
 add_executable(orientation_truth orientation_truth.cpp)
 target_link_libraries(orientation_truth PRIVATE pcl_sgsoft)
+
+# The harness's partial-mode scans as PLY files with ground truth, to run the apps on them.
+add_executable(scan_files scan_files.cpp)
+target_link_libraries(scan_files PRIVATE pcl_sgsoft)

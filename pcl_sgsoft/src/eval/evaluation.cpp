@@ -5,6 +5,8 @@
 #include <pcl_sgsoft/eval/geodesic_error.h>
 #include <pcl_sgsoft/mesh/surface_io.h>
 #include <pcl_sgsoft/mesh/surface_properties.h>
+#include <pcl_sgsoft/mesh/working_proxy.h>
+#include <pcl_sgsoft/registration/lifted_map.h>
 
 #include <Eigen/Geometry>
 
@@ -32,7 +34,12 @@ namespace {
 struct ShapeData
 {
   Surface surface;
-  DescribedShape shape; // points at surface
+  DescribedShape shape; // points at surface; its descriptors lifted from the proxy's when there is one
+  /** Set above the working resolution (EvaluationOptions::working): the method saw this proxy, as
+   * the apps' does, and maps are made between the proxies, then carried to every vertex. */
+  std::shared_ptr<WorkingProxy> proxy;
+  DescribedShape proxy_shape; // the proxy as the matcher sees it (with proxy)
+  std::shared_ptr<WorkingProxy> own_proxy; // the shape as its own proxy, made when a proxied shape meets it
   std::function<DescriptorMatrix ()> mirrored;
   DescriptorMatrix mirrored_descriptors; // computed on first need
   double descriptor_seconds = 0.0;
@@ -231,6 +238,8 @@ private:
       return it->second;
     ShapeData& d = shapes.emplace (index, load (dataset_.shapes[static_cast<std::size_t> (index)], scanned)).first->second;
     d.shape.surface = &d.surface; // the map's nodes do not move
+    if (d.proxy)
+      d.proxy_shape.surface = &d.proxy->surface;
     return d;
   }
 
@@ -246,15 +255,21 @@ private:
     if (options_.random_rotation_seed != 0)
       d.surface = randomlyRotated (d.surface, options_.random_rotation_seed ^ std::hash<std::string> () (info.name));
     const auto start = Clock::now ();
-    ShapeDescription description = method_.describe (d.surface, basisSizeFor (options_.map));
-    d.descriptor_seconds = secondsSince (start);
-    if (description.descriptors.rows () != d.surface.numVertices ())
+    if (needsWorkingProxy (d.surface, options_.working))
+      d.proxy = std::make_shared<WorkingProxy> (buildWorkingProxy (d.surface, options_.working));
+    const Surface& described = d.proxy ? d.proxy->surface : d.surface;
+    ShapeDescription description = method_.describe (described, basisSizeFor (options_.map));
+    if (description.descriptors.rows () != described.numVertices ())
       throw std::runtime_error (method_.name () + " returned " + std::to_string (description.descriptors.rows ()) +
                                 " descriptors for " + info.mesh_path + " with " +
-                                std::to_string (d.surface.numVertices ()) + " vertices");
-    d.shape.descriptors = std::move (description.descriptors);
-    d.shape.basis = std::move (description.basis);
+                                std::to_string (described.numVertices ()) + " vertices");
+    DescribedShape& level = d.proxy ? d.proxy_shape : d.shape;
+    level.descriptors = std::move (description.descriptors);
+    level.basis = std::move (description.basis);
+    if (d.proxy)
+      d.shape.descriptors = liftRows (*d.proxy, d.proxy_shape.descriptors, method_.metric () == DescriptorMetric::Cosine);
     d.mirrored = std::move (description.mirrored);
+    d.descriptor_seconds = secondsSince (start);
     return d;
   }
 
@@ -275,6 +290,47 @@ cachedMirror (ShapeData& src)
       src.mirrored_descriptors = src.mirrored ();
     return src.mirrored_descriptors;
   };
+}
+
+/** The shape as the matcher sees it in a pair: its proxy when either shape has one. */
+const DescribedShape&
+matchingLevel (const ShapeData& d, bool through_proxies)
+{
+  return through_proxies && d.proxy ? d.proxy_shape : d.shape;
+}
+
+/** \a d seen through its proxy, or through itself as its own proxy. */
+LiftedShape
+lifted (ShapeData& d)
+{
+  if (!d.proxy && !d.own_proxy)
+    d.own_proxy = std::make_shared<WorkingProxy> (identityProxy (d.surface));
+  return {d.proxy ? d.proxy.get () : d.own_proxy.get (), d.shape.descriptors, &d.surface};
+}
+
+/** The dense map of a pair, as the apps make it: between the proxies when either shape has one,
+ * then every map carried to every vertex (a refined or decided map followed by position, the raw
+ * map by a descriptor search from coarse to fine). */
+DenseMap
+pairMap (ShapeData& src, ShapeData& tgt, const DenseMapOptions& o)
+{
+  const bool through_proxies = src.proxy || tgt.proxy;
+  DenseMap map = denseMap (matchingLevel (src, through_proxies), matchingLevel (tgt, through_proxies), o, cachedMirror (src));
+  if (!through_proxies)
+    return map;
+  const LiftedShape a = lifted (src), b = lifted (tgt);
+  const auto follow = [&] (const std::vector<int>& m) {
+    return o.refine || o.left_right ? liftedMapByPosition (a, b, m).index : liftedMap (a, b, m).index;
+  };
+  map.source_to_target = follow (map.source_to_target);
+  map.raw = liftedMap (a, b, map.raw).index;
+  for (auto& other : map.others)
+    other = follow (other);
+  if (map.repaired)
+    map.unrepaired = follow (map.unrepaired);
+  for (auto& w : map.weighed)
+    w.map = follow (w.map);
+  return map;
 }
 
 /** PairResult::facing_away of \a map over \a lines, with the target's vertex normals. */
@@ -415,7 +471,7 @@ evaluate (const DescriptorMethod& method, const BenchmarkDataset& dataset, const
       current_target = p.target;
     }
     const auto match_start = Clock::now ();
-    DenseMap map = denseMap (src.shape, tgt.shape, map_options, cachedMirror (src));
+    DenseMap map = pairMap (src, tgt, map_options);
     PairResult& r = result.pairs[i];
     double descriptor_seconds = src.descriptor_seconds + tgt.descriptor_seconds;
     if (second_shapes)
@@ -423,7 +479,7 @@ evaluate (const DescriptorMethod& method, const BenchmarkDataset& dataset, const
       ShapeData& src2 = second_shapes->source (p.source);
       ShapeData& tgt2 = (*second_shapes)[p.target];
       descriptor_seconds += src2.descriptor_seconds + tgt2.descriptor_seconds;
-      DenseMap map2 = denseMap (src2.shape, tgt2.shape, map_options, cachedMirror (src2));
+      DenseMap map2 = pairMap (src2, tgt2, map_options);
       r.second_kept = map2.distortion < map.distortion;
       if (r.second_kept)
         map = std::move (map2);

@@ -6,6 +6,7 @@
 
 #include <pcl_sgsoft/eval/benchmark_dataset.h>
 #include <pcl_sgsoft/eval/descriptor_method.h>
+#include <pcl_sgsoft/mesh/working_proxy.h>
 #include <pcl_sgsoft/registration/dense_map.h>
 #include <pcl_sgsoft/synth/virtual_scanner.h>
 
@@ -39,6 +40,10 @@ struct EvaluationOptions
    * looks from the front first (aroundTheBody()); 90, 180 and 270 give other scans of the same
    * shapes, which a validation run needs when a handful of front scans is too few to rank models. */
   double scan_heading_degrees = 0.0;
+  /** Shapes above this many vertices are described through a working proxy and matched through
+   * it, as the apps do (a one-view scan has 7,000-13,000 points, four merged views 30,000-50,000);
+   * vertices = 0 describes every shape as it is. */
+  WorkingResolutionOptions working;
   /** What follows the nearest neighbours. Here the default is the plain map (no refinement, no
    * left-right decision); the left-right decision is made only for methods that describe
    * mirror images (see ShapeDescription::mirrored). */
