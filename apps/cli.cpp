@@ -135,8 +135,8 @@ addSecondModelOption (CLI::App& app, MapFlags& flags)
 {
   app.add_option ("--second-model", flags.second_model,
                   "Also match with this model file and keep the map whose anchors keep their geodesic distances "
-                  "better (for scans: models/human_second.sgsoft beside the default model; a second network pass "
-                  "per shape)")
+                  "better (a model file with the same inputs costs a second network pass per shape; another one, "
+                  "a second description)")
       ->group ("Map refinement");
 }
 

@@ -96,7 +96,7 @@ add_test(NAME apps_match_and_transfer_labels
     -DMATCH=$<TARGET_FILE:sgsoft_match> -DTRANSFER=$<TARGET_FILE:sgsoft_transfer_labels>
     -DDEFORM=$<TARGET_FILE:sgsoft_deformation_transfer>
     -DDESCRIBE=$<TARGET_FILE:sgsoft_describe> -DZERO_SHOT=${CMAKE_SOURCE_DIR}/models/zero_shot.sgsoft
-    -DSECOND_MODEL=${CMAKE_SOURCE_DIR}/models/human_second.sgsoft
+    -DSECOND_MODEL=${CMAKE_SOURCE_DIR}/models/zero_shot.sgsoft -DMODEL=${CMAKE_SOURCE_DIR}/models/human.sgsoft
     -DDATA=${CMAKE_SOURCE_DIR}/examples/data -DWORK=${CMAKE_CURRENT_BINARY_DIR}/apps_check
     -P ${CMAKE_CURRENT_SOURCE_DIR}/apps_check.cmake)
 

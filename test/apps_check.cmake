@@ -80,6 +80,15 @@ function(expect_one_of two first second what)
   endif()
 endfunction()
 expect_one_of(${WORK}/a_b_two.map ${WORK}/a_b.map ${WORK}/a_b_second.map sgsoft_match)
+# The same file as the second model reads the same inputs (their network pass alone is repeated):
+# the same map, and the first is kept.
+execute_process(COMMAND ${MATCH} ${A} ${B} --second-model ${MODEL} --map ${WORK}/a_b_same.map
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+file(READ ${WORK}/a_b_same.map same)
+file(READ ${WORK}/a_b.map first)
+if(rc OR NOT same STREQUAL first OR NOT out MATCHES "map of ${MODEL} kept")
+  message(FATAL_ERROR "the default model as its own second model should give its own map: ${out}")
+endif()
 expect_one_of(${WORK}/b_two.labels ${WORK}/b.labels ${WORK}/b_second.labels sgsoft_transfer_labels)
 execute_process(COMMAND ${MATCH} ${A} ${B} --second-model ${WORK}/missing.sgsoft RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 1 OR NOT err MATCHES "missing.sgsoft: model file not found")
