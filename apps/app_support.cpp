@@ -12,7 +12,6 @@
 #include <pcl_sgsoft/registration/lifted_map.h>
 
 #include <chrono>
-#include <limits>
 #include <memory>
 
 #include <cstdlib>
@@ -52,12 +51,7 @@ matchFilesWithTwoModels (const std::string& source_path, const std::string& targ
 {
   if (!requested.refine)
     throw std::runtime_error ("a second model needs refined maps (the anchor check weighs them): leave out --raw");
-  DenseMapOptions options = requested;
-  if (!options.consistency.enabled)
-  {
-    options.consistency.enabled = true; // to weigh the two maps, not to repair them
-    options.consistency.repair_above = std::numeric_limits<double>::infinity ();
-  }
+  const DenseMapOptions options = withAnchorCheck (requested);
   const auto both = describeFiles ({source_path, target_path}, model, load_options, false);
   MatchedShapes first = matchDescribed (both[0], both[1], model, options, directions);
   const DescribedFile source_again = describedByAnotherModel (both[0], model, second, load_options),
@@ -179,10 +173,7 @@ matchDescribed (const DescribedFile& source, const DescribedFile& target, const 
       const auto t = std::chrono::steady_clock::now ();
       const LiftedShape a{&proxyOf (from, own_from), from.shape.descriptors, from.surface.get ()},
           b{&proxyOf (to, own_to), to.shape.descriptors, to.surface.get ()};
-      // A raw map is a descriptor search, done coarse to fine; a refined one is followed by position.
-      map.source_to_target =
-          (options.refine || options.left_right ? liftedMapByPosition (a, b, map.source_to_target) : liftedMap (a, b, map.source_to_target))
-              .index;
+      map.source_to_target = liftedDenseMap (a, b, map.source_to_target, options);
       m.seconds_lift += std::chrono::duration<double> (std::chrono::steady_clock::now () - t).count ();
     }
     return map;

@@ -319,9 +319,7 @@ pairMap (ShapeData& src, ShapeData& tgt, const DenseMapOptions& o)
   if (!through_proxies)
     return map;
   const LiftedShape a = lifted (src), b = lifted (tgt);
-  const auto follow = [&] (const std::vector<int>& m) {
-    return o.refine || o.left_right ? liftedMapByPosition (a, b, m).index : liftedMap (a, b, m).index;
-  };
+  const auto follow = [&] (const std::vector<int>& m) { return liftedDenseMap (a, b, m, o); };
   map.source_to_target = follow (map.source_to_target);
   map.raw = liftedMap (a, b, map.raw).index;
   for (auto& other : map.others)
@@ -441,11 +439,7 @@ evaluate (const DescriptorMethod& method, const BenchmarkDataset& dataset, const
     if (options.second_method->metric () != method.metric () || !map_options.refine)
       throw std::invalid_argument ("evaluate: a second method needs the first one's metric and refined maps (the anchor check)");
     second_shapes = std::make_unique<ShapeStore> (*options.second_method, dataset, options);
-    if (!map_options.consistency.enabled)
-    {
-      map_options.consistency.enabled = true; // to weigh the two maps, not to repair them
-      map_options.consistency.repair_above = std::numeric_limits<double>::infinity ();
-    }
+    map_options = withAnchorCheck (map_options);
   }
   std::vector<double> all_errors, all_raw_errors;
   int current_target = -1;

@@ -5,6 +5,7 @@
 #include "../blas_threads.h"
 #include "../stopwatch.h"
 
+#include <limits>
 #include <stdexcept>
 
 namespace pcl {
@@ -209,6 +210,17 @@ denseMap (const DescribedShape& source, const DescribedShape& target, const Dens
   const bool orientation_known = decideLeftRight (source, target, o, mirrored, target_cells, out);
   checkConsistency (source, target, o, target_cells, orientation_known, out);
   return out;
+}
+
+DenseMapOptions
+withAnchorCheck (DenseMapOptions options)
+{
+  if (!options.consistency.enabled)
+  {
+    options.consistency.enabled = true;
+    options.consistency.repair_above = std::numeric_limits<double>::infinity ();
+  }
+  return options;
 }
 
 } // namespace sgsoft

@@ -259,5 +259,14 @@ liftedSearchRecall (const LiftedShape& source, const LiftedShape& target, const 
   return static_cast<double> (same) / samples;
 }
 
+std::vector<int>
+liftedDenseMap (const LiftedShape& source, const LiftedShape& target, const std::vector<int>& proxy_map,
+                const DenseMapOptions& options)
+{
+  return (options.refine || options.left_right ? liftedMapByPosition (source, target, proxy_map)
+                                               : liftedMap (source, target, proxy_map))
+      .index;
+}
+
 } // namespace sgsoft
 } // namespace pcl

@@ -106,6 +106,11 @@ struct DenseMap
   double seconds_search = 0, seconds_refine = 0, seconds_decision = 0, seconds_consistency = 0;
 };
 
+/** \brief \a options with the anchor check on, so that maps can be weighed by their distortion
+ * (choosing between two models' maps); it repairs only if \a options already asked for the check. */
+DenseMapOptions
+withAnchorCheck (DenseMapOptions options);
+
 /** \brief Descriptors of the source's mirror image, computed only when the decision needs them. */
 using MirroredDescriptors = std::function<DescriptorMatrix ()>;
 

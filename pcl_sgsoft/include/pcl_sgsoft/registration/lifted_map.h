@@ -20,6 +20,7 @@
 
 #include <pcl_sgsoft/descriptors/descriptor_matching.h>
 #include <pcl_sgsoft/mesh/working_proxy.h>
+#include <pcl_sgsoft/registration/dense_map.h>
 
 #include <vector>
 
@@ -44,6 +45,13 @@ liftedMap (const LiftedShape& source, const LiftedShape& target, const std::vect
  * have descriptors, else 0. */
 NearestNeighbours
 liftedMapByPosition (const LiftedShape& source, const LiftedShape& target, const std::vector<int>& proxy_map);
+
+/** \brief A dense map made between proxies with \a options, carried to every vertex: followed by
+ * position when it was refined or decided (liftedMapByPosition()), by a descriptor search when it
+ * is the plain nearest-neighbour map (liftedMap()). */
+std::vector<int>
+liftedDenseMap (const LiftedShape& source, const LiftedShape& target, const std::vector<int>& proxy_map,
+                const DenseMapOptions& options);
 
 /** \brief The share of \a samples source vertices (spread evenly over the shape) whose lifted
  * match (\a map) is also their exact cosine nearest neighbour among all target descriptors. */
